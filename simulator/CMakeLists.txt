@@ -1,0 +1,3 @@
+# The simulated workbench: worker motion (motion/) and the two-camera renderer (render/).
+add_subdirectory(motion)
+add_subdirectory(render)

@@ -1,0 +1,23 @@
+# GoogleTest suites, one executable per area, registered with CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# handgrid_add_test(NAME SOURCES ... LIBS ...)
+function(handgrid_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  handgrid_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HANDGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HANDGRID_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(algorithms)
+add_subdirectory(formats)
+add_subdirectory(simulator)
+add_subdirectory(drivers)
+add_subdirectory(daemon)
+add_subdirectory(cli)
+add_subdirectory(tree)

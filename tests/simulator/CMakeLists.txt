@@ -1,0 +1,2 @@
+add_subdirectory(motion)
+add_subdirectory(render)
