@@ -4,6 +4,7 @@
 #pragma once
 
 #include "algorithms/geometry/camera_model.hpp"
+#include "formats/frames_file.hpp"
 #include "formats/truth_file.hpp"
 
 #include <opencv2/core.hpp>
@@ -25,11 +26,6 @@ struct RecordingInfo {
   std::string calibration = "calibration.yaml";
   std::string frames = "frames.csv";
   std::optional<std::string> truth;  // file name, when the recording has ground truth
-};
-
-struct FrameStamp {
-  std::int64_t frame = 0;
-  std::int64_t t_us = 0;
 };
 
 enum class ImageEncoding { png, jpeg };
@@ -63,6 +59,8 @@ class RecordingReader {
 class RecordingWriter {
  public:
   // Creates dir (which must be empty or absent), writes recording.yaml and calibration.yaml.
+  // Throws std::invalid_argument when info and calibration disagree (camera count, image size)
+  // and FormatError when dir is not empty or cannot be written.
   RecordingWriter(const std::filesystem::path& dir, const RecordingInfo& info,
                   const RigCalibration& calibration, ImageEncoding encoding = ImageEncoding::png);
   ~RecordingWriter();
@@ -71,8 +69,10 @@ class RecordingWriter {
 
   // One image per camera, in calibration order; frames are numbered from 0 in call order.
   // frames.csv is flushed after every row so that a crash loses at most the frame being written.
+  // Throws std::invalid_argument for the wrong image count, size or type, or a t_us that is
+  // negative or not after the previous frame's.
   void write_frame(std::int64_t t_us, const std::vector<cv::Mat>& images);
-  // Only for recordings whose info names a truth file.
+  // Only for recordings whose info names a truth file; rows go in frame order from 0.
   void write_truth(const TruthRow& row);
   std::int64_t frames_written() const { return next_frame_; }
 
@@ -84,6 +84,7 @@ class RecordingWriter {
   std::ofstream truth_csv_;
   std::int64_t next_frame_ = 0;
   std::int64_t last_t_us_ = -1;
+  std::int64_t truth_rows_written_ = 0;
 };
 
 }  // namespace handgrid::formats

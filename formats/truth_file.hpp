@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace handgrid::formats {
@@ -23,5 +24,9 @@ struct TruthRow {
 
 std::vector<TruthRow> read_truth(const std::filesystem::path& file);
 void write_truth(const std::filesystem::path& file, const std::vector<TruthRow>& rows);
+
+// The header and one row of truth.csv without line end, for writers that stream rows.
+std::string truth_csv_header();
+std::string truth_csv_line(const TruthRow& row);
 
 }  // namespace handgrid::formats
