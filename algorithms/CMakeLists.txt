@@ -7,3 +7,4 @@ add_library(handgrid_algorithms
 handgrid_target_defaults(handgrid_algorithms)
 target_link_libraries(handgrid_algorithms PUBLIC opencv_core opencv_imgproc opencv_calib3d
                       opencv_video Eigen3::Eigen)
+add_subdirectory(tracker)

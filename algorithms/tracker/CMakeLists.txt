@@ -1,0 +1,17 @@
+# Float reference occupancy-grid hand tracker (paper section III). Pure computation.
+add_library(handgrid_tracker STATIC
+  grid_spec.cpp
+  scale_space.cpp
+  screen_rectangles.cpp
+  skin_model.cpp
+  occupancy_likelihood.cpp
+  hand_candidates.cpp
+  sub_cell_refinement.cpp
+  hand_kalman.cpp
+  hand_track.cpp
+  hand_tracker.cpp
+  ${PROJECT_SOURCE_DIR}/algorithms/geometry/triangulation.cpp
+)
+handgrid_target_defaults(handgrid_tracker)
+target_link_libraries(handgrid_tracker PUBLIC handgrid_algorithms opencv_imgproc opencv_calib3d
+                      Eigen3::Eigen)

@@ -1,0 +1,53 @@
+// Integral-image evaluation of the screen rectangles and the product over cameras.
+#include "algorithms/tracker/occupancy_likelihood.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace handgrid::tracker {
+
+int skin_pixel_count(const cv::Mat& mask_integral, const ScreenRectangle& r) {
+  const int sum = mask_integral.at<int>(r.y1, r.x1) - mask_integral.at<int>(r.y0, r.x1) -
+                  mask_integral.at<int>(r.y1, r.x0) + mask_integral.at<int>(r.y0, r.x0);
+  return sum / 255;
+}
+
+OccupancyLikelihood::OccupancyLikelihood(int min_cameras_seeing)
+    : min_cameras_seeing_(min_cameras_seeing) {
+  if (min_cameras_seeing < 1) throw std::invalid_argument("min_cameras_seeing must be >= 1");
+}
+
+void OccupancyLikelihood::compute(const ScreenRectangles& rectangles,
+                                  const std::vector<cv::Mat>& masks,
+                                  std::vector<float>& likelihood) {
+  const int cameras = rectangles.camera_count();
+  if (static_cast<int>(masks.size()) != cameras) {
+    throw std::invalid_argument("occupancy likelihood: need one mask per camera");
+  }
+  integrals_.resize(masks.size());
+  for (int c = 0; c < cameras; ++c) {
+    if (masks[c].type() != CV_8UC1 || masks[c].size() != rectangles.image_size_px()) {
+      throw std::invalid_argument(
+          "occupancy likelihood: mask size or type does not match the "
+          "screen rectangles' scale level");
+    }
+    cv::integral(masks[c], integrals_[c], CV_32S);
+  }
+  const int needed = std::min(min_cameras_seeing_, cameras);
+  likelihood.resize(static_cast<std::size_t>(rectangles.cell_count()));
+  for (int cell = 0; cell < rectangles.cell_count(); ++cell) {
+    float product = 1.f;
+    int seeing = 0;
+    for (int c = 0; c < cameras; ++c) {
+      const ScreenRectangle& r = rectangles.at(c, cell);
+      if (!r.visible()) continue;
+      ++seeing;
+      product *= static_cast<float>(skin_pixel_count(integrals_[c], r)) / r.area_px;
+    }
+    likelihood[cell] = seeing >= needed && seeing > 0 ? product : 0.f;
+  }
+}
+
+}  // namespace handgrid::tracker

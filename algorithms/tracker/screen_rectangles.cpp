@@ -1,0 +1,75 @@
+// Off-line projection of the hand cube to every cell and camera.
+#include "algorithms/tracker/screen_rectangles.hpp"
+
+#include "algorithms/tracker/scale_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace handgrid::tracker {
+namespace {
+
+// Points closer than this to the camera plane project unreliably; treat them as behind it.
+constexpr double kMinDepth_m = 1e-3;
+
+}  // namespace
+
+std::optional<ScreenRectangle> project_hand_cube(const CameraCalibration& camera,
+                                                 const cv::Vec3d& centre_m, double side_m,
+                                                 cv::Size full_size_px, int level) {
+  const cv::Size size_px = scaled_size(full_size_px, level);
+  double u_min = std::numeric_limits<double>::infinity(), v_min = u_min;
+  double u_max = -u_min, v_max = -u_min;
+  const double half = side_m / 2.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const cv::Vec3d p =
+        centre_m + cv::Vec3d((corner & 1) ? half : -half, (corner & 2) ? half : -half,
+                             (corner & 4) ? half : -half);
+    if (to_camera(camera, p)[2] < kMinDepth_m) return std::nullopt;
+    const cv::Point2d px = to_scaled_pixel(project(camera, p), full_size_px, level);
+    u_min = std::min(u_min, px.x);
+    u_max = std::max(u_max, px.x);
+    v_min = std::min(v_min, px.y);
+    v_max = std::max(v_max, px.y);
+  }
+  // Pixel i spans edge coordinates [i, i + 1), i.e. centre coordinates [i - 0.5, i + 0.5).
+  // Rounding the box edges keeps the pixels that are more than half inside.
+  auto edge = [](double centre_coordinate) {
+    const double edge_coordinate = centre_coordinate + 0.5;
+    return static_cast<long long>(std::floor(edge_coordinate + 0.5));
+  };
+  long long x0 = edge(u_min), x1 = edge(u_max), y0 = edge(v_min), y1 = edge(v_max);
+  // A box smaller than a pixel still covers the pixel it lies in.
+  x1 = std::max(x1, x0 + 1);
+  y1 = std::max(y1, y0 + 1);
+  if (x1 <= 0 || y1 <= 0 || x0 >= size_px.width || y0 >= size_px.height) return std::nullopt;
+  ScreenRectangle r;
+  r.x0 = static_cast<int>(std::max(x0, 0LL));
+  r.y0 = static_cast<int>(std::max(y0, 0LL));
+  r.x1 = static_cast<int>(std::min<long long>(x1, size_px.width));
+  r.y1 = static_cast<int>(std::min<long long>(y1, size_px.height));
+  r.area_px = (r.x1 - r.x0) * (r.y1 - r.y0);
+  return r;
+}
+
+ScreenRectangles ScreenRectangles::build(const RigCalibration& rig, const GridSpec& grid,
+                                         int scale_level) {
+  const cv::Size full_size_px(rig.image_width, rig.image_height);
+  ScreenRectangles out;
+  out.camera_count_ = static_cast<int>(rig.cameras.size());
+  out.cell_count_ = grid.cell_count();
+  out.scale_level_ = scale_level;
+  out.image_size_px_ = scaled_size(full_size_px, scale_level);
+  out.rectangles_.resize(static_cast<std::size_t>(out.camera_count_) * out.cell_count_);
+  for (int c = 0; c < out.camera_count_; ++c) {
+    for (int cell = 0; cell < out.cell_count_; ++cell) {
+      const auto r = project_hand_cube(rig.cameras[c], grid.cell_centre_m(cell), grid.hand_cube_m,
+                                       full_size_px, scale_level);
+      if (r) out.rectangles_[static_cast<std::size_t>(c) * out.cell_count_ + cell] = *r;
+    }
+  }
+  return out;
+}
+
+}  // namespace handgrid::tracker

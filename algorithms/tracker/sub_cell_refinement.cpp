@@ -1,0 +1,83 @@
+// Local lattice search of the hand cube likelihood.
+#include "algorithms/tracker/sub_cell_refinement.hpp"
+
+#include "algorithms/tracker/occupancy_likelihood.hpp"
+#include "algorithms/tracker/screen_rectangles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace handgrid::tracker {
+namespace {
+
+// Offsets of a cubic lattice of `step_m` spacing covering [-radius_m, radius_m] per axis.
+std::vector<cv::Vec3d> lattice(double radius_m, double step_m) {
+  const int half = static_cast<int>(std::lround(radius_m / step_m));
+  std::vector<cv::Vec3d> offsets;
+  for (int i = -half; i <= half; ++i) {
+    for (int j = -half; j <= half; ++j) {
+      for (int k = -half; k <= half; ++k) offsets.push_back(step_m * cv::Vec3d(i, j, k));
+    }
+  }
+  return offsets;
+}
+
+}  // namespace
+
+SubCellRefinement::SubCellRefinement(const RigCalibration& rig, const GridSpec& grid,
+                                     int scale_level, int min_cameras_seeing,
+                                     const SubCellRefinementConfig& config)
+    : cameras_(rig.cameras),
+      full_size_px_(rig.image_width, rig.image_height),
+      hand_cube_m_(grid.hand_cube_m),
+      scale_level_(scale_level),
+      min_cameras_seeing_(std::min<int>(min_cameras_seeing, static_cast<int>(rig.cameras.size()))),
+      config_(config),
+      search_offsets_m_(lattice(config.search_radius_m, config.search_step_m)),
+      fine_offsets_m_(lattice(config.fine_radius_m, config.fine_step_m)),
+      fine_likelihood_(fine_offsets_m_.size()) {}
+
+float SubCellRefinement::likelihood_at(const cv::Vec3d& centre_m,
+                                       const std::vector<cv::Mat>& mask_integrals) const {
+  float product = 1.f;
+  int seeing = 0;
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    const auto r =
+        project_hand_cube(cameras_[c], centre_m, hand_cube_m_, full_size_px_, scale_level_);
+    if (!r) continue;
+    ++seeing;
+    product *= static_cast<float>(skin_pixel_count(mask_integrals[c], *r)) / r->area_px;
+  }
+  return seeing >= min_cameras_seeing_ && seeing > 0 ? product : 0.f;
+}
+
+RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
+                                      const std::vector<cv::Mat>& mask_integrals) {
+  cv::Vec3d centre_m = start_m;
+  float best = 0.f;
+  for (const cv::Vec3d& offset : search_offsets_m_) {
+    const float l = likelihood_at(start_m + offset, mask_integrals);
+    if (l > best) {
+      best = l;
+      centre_m = start_m + offset;
+    }
+  }
+  RefinedHand out{start_m, 0.f};
+  if (best <= 0.f) return out;
+  for (std::size_t n = 0; n < fine_offsets_m_.size(); ++n) {
+    fine_likelihood_[n] = likelihood_at(centre_m + fine_offsets_m_[n], mask_integrals);
+    out.likelihood = std::max(out.likelihood, fine_likelihood_[n]);
+  }
+  const float plateau = static_cast<float>(config_.plateau_fraction) * out.likelihood;
+  cv::Vec3d sum{};
+  double mass = 0.0;
+  for (std::size_t n = 0; n < fine_offsets_m_.size(); ++n) {
+    if (fine_likelihood_[n] < plateau || fine_likelihood_[n] <= 0.f) continue;
+    sum += static_cast<double>(fine_likelihood_[n]) * (centre_m + fine_offsets_m_[n]);
+    mass += fine_likelihood_[n];
+  }
+  out.position_m = sum / mass;
+  return out;
+}
+
+}  // namespace handgrid::tracker

@@ -1,0 +1,55 @@
+// Sub-cell hand position: the occupancy likelihood of the hand cube evaluated on a fine local
+// lattice around a coarse estimate, instead of only at the 5 cm cell centres.
+#pragma once
+
+#include "algorithms/geometry/camera_model.hpp"
+#include "algorithms/tracker/grid_spec.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace handgrid::tracker {
+
+// Two passes: a coarse lattice finds where the cube fits best, a fine one around that point
+// gives the estimate.
+struct SubCellRefinementConfig {
+  double search_radius_m = 0.06;  // half-width of the coarse lattice cube around the start point
+  double search_step_m = 0.02;
+  double fine_radius_m = 0.015;
+  double fine_step_m = 0.005;
+  // The estimate is the likelihood-weighted mean of the fine lattice points within this fraction
+  // of the best one: the plateau where the cube model fits the hand.
+  double plateau_fraction = 0.9;
+};
+
+struct RefinedHand {
+  cv::Vec3d position_m{};
+  float likelihood = 0.f;  // best lattice likelihood; 0 when nothing fits and position is coarse
+};
+
+class SubCellRefinement {
+ public:
+  SubCellRefinement(const RigCalibration& rig, const GridSpec& grid, int scale_level,
+                    int min_cameras_seeing, const SubCellRefinementConfig& config = {});
+
+  // Likelihood (product of skin fractions, as OccupancyLikelihood) of a hand cube centred at
+  // `centre_m`, from the cameras' CV_32S mask integral images at the scale level.
+  float likelihood_at(const cv::Vec3d& centre_m, const std::vector<cv::Mat>& mask_integrals) const;
+
+  // Searches around `start_m` (a track's prediction, or the grid estimate of a new hand).
+  RefinedHand refine(const cv::Vec3d& start_m, const std::vector<cv::Mat>& mask_integrals);
+
+ private:
+  std::vector<CameraCalibration> cameras_;
+  cv::Size full_size_px_;
+  double hand_cube_m_;
+  int scale_level_;
+  int min_cameras_seeing_;
+  SubCellRefinementConfig config_;
+  std::vector<cv::Vec3d> search_offsets_m_;  // lattice points relative to the lattice centre
+  std::vector<cv::Vec3d> fine_offsets_m_;
+  std::vector<float> fine_likelihood_;  // per fine lattice point, reused across calls
+};
+
+}  // namespace handgrid::tracker
