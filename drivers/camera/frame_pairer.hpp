@@ -1,0 +1,44 @@
+// Pairs frames of two cameras by capture time. Bounded: each side holds at most `depth` frames,
+// so a camera that runs ahead or stops costs dropped frames, never memory.
+#pragma once
+
+#include "drivers/camera/camera.hpp"
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+
+namespace handgrid::drivers {
+
+struct FramePair {
+  std::array<CameraFrame, 2> frames;
+  std::int64_t t_us = 0;  // mean of the two capture times
+};
+
+struct PairingCounters {
+  std::uint64_t pairs = 0;
+  std::uint64_t unpaired_dropped = 0;  // frames with no partner within tolerance
+  std::uint64_t overflow_dropped = 0;  // frames pushed out because a side was full
+};
+
+class FramePairer {
+ public:
+  // tolerance_us: two frames pair when their capture times differ by at most this much; half a
+  // frame period by default in the daemon's configuration.
+  explicit FramePairer(std::int64_t tolerance_us, std::size_t depth = 4);
+
+  void push(std::size_t camera, CameraFrame frame);
+  // The oldest pair that can be formed, or nothing yet.
+  std::optional<FramePair> pop();
+  const PairingCounters& counters() const { return counters_; }
+  std::size_t pending(std::size_t camera) const { return pending_.at(camera).size(); }
+
+ private:
+  std::int64_t tolerance_us_;
+  std::size_t depth_;
+  std::array<std::deque<CameraFrame>, 2> pending_;
+  PairingCounters counters_;
+};
+
+}  // namespace handgrid::drivers
