@@ -1,1 +1,15 @@
-# Filled in as this area lands.
+# handgridd: configuration, threads and wiring. Thin: the work is in algorithms/ and drivers/.
+add_library(handgrid_daemon
+  config/config_schema.cpp
+  daemon_setup.cpp
+  pipeline/tracking_pipeline.cpp
+)
+handgrid_target_defaults(handgrid_daemon)
+target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_tracker
+                      yaml-cpp Threads::Threads)
+
+add_executable(handgridd handgridd_main.cpp)
+handgrid_target_defaults(handgridd)
+target_compile_definitions(handgridd PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
+target_link_libraries(handgridd PRIVATE handgrid_daemon)
+install(TARGETS handgridd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,1 +1,3 @@
-# Filled in as this area lands.
+handgrid_add_test(handgrid_daemon_tests
+  SOURCES config_test.cpp handoff_test.cpp
+  LIBS handgrid_daemon)

@@ -1,0 +1,363 @@
+// Every configuration key is declared here once, with its type, default, range and description;
+// validation and the reference page are generated from this table.
+#include "daemon/config/daemon_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace handgrid::daemon {
+namespace {
+
+enum class KeyType { boolean, integer, number, text, path, vec3, choice };
+
+struct KeySpec {
+  const char* key;
+  KeyType type;
+  const char* default_text;
+  double min = 0;
+  double max = 0;
+  std::vector<std::string> choices;
+  const char* help;
+  // Stores a validated value; only called after the node passed the type and range checks.
+  std::function<void(DaemonConfig&, const YAML::Node&, const std::filesystem::path& base)> store;
+};
+
+const std::vector<KeySpec>& schema() {
+  static const std::vector<KeySpec> keys = {
+      {"cameras.backend",
+       KeyType::choice,
+       "replay",
+       0,
+       0,
+       {"replay"},
+       "Camera back end. `replay` plays a recording (handgrid-recording/1) as if it were live.",
+       [](DaemonConfig& c, const YAML::Node&, const std::filesystem::path&) {
+         c.camera_backend = CameraBackend::replay;
+       }},
+      {"cameras.replay.recording",
+       KeyType::path,
+       "(embedded simulated recording)",
+       0,
+       0,
+       {},
+       "Recording directory to replay, relative to this file. Empty: the simulated recording "
+       "installed in share/handgrid/recordings/sim-default.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path& base) {
+         const auto text = n.as<std::string>();
+         c.replay_recording = text.empty() ? std::filesystem::path() : base / text;
+       }},
+      {"cameras.replay.loop",
+       KeyType::boolean,
+       "true",
+       0,
+       0,
+       {},
+       "Start again at the first frame after the last one.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.replay_loop = n.as<bool>();
+       }},
+      {"cameras.replay.speed",
+       KeyType::choice,
+       "recorded",
+       0,
+       0,
+       {"recorded", "max"},
+       "`recorded` paces frames at their capture times; `max` delivers them as fast as the "
+       "pipeline takes them (for benchmarks and tests).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.replay_recorded_speed = n.as<std::string>() == "recorded";
+       }},
+      {"cameras.pairing_tolerance_us",
+       KeyType::integer,
+       "8333",
+       100,
+       1e6,
+       {},
+       "Two frames form a pair when their capture times differ by at most this (half a frame "
+       "period at 60 fps by default).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.pairing_tolerance_us = n.as<std::int64_t>();
+       }},
+      {"grid.origin_m",
+       KeyType::vec3,
+       "[0.3, -0.1, 0.0]",
+       -10,
+       10,
+       {},
+       "Lower corner of the volume of interest in the world frame (formats.md), metres.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.grid_origin_m = {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()};
+       }},
+      {"grid.size_m",
+       KeyType::vec3,
+       "[1.1, 0.5, 0.3]",
+       0.05,
+       10,
+       {},
+       "Extent of the volume of interest along x, y, z, metres.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.grid_size_m = {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()};
+       }},
+      {"grid.step_m",
+       KeyType::number,
+       "0.05",
+       0.005,
+       0.5,
+       {},
+       "Cell size of the occupancy grid, metres (the paper's 0.05 gives 1694 cells).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.grid_step_m = n.as<double>();
+       }},
+      {"grid.hand_cube_m",
+       KeyType::number,
+       "0.05",
+       0.01,
+       0.3,
+       {},
+       "Side of the cube that stands for a hand when cells are projected into the cameras.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.hand_cube_m = n.as<double>();
+       }},
+      {"tracker.scale_level",
+       KeyType::integer,
+       "1",
+       0,
+       3,
+       {},
+       "Scale-space level the tracker works at: images are halved this many times.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.scale_level = n.as<int>();
+       }},
+      {"tracker.skin_threshold",
+       KeyType::number,
+       "0.4",
+       0,
+       1,
+       {},
+       "Skin probability above which a pixel counts as skin.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.skin_threshold = n.as<double>();
+       }},
+      {"tracker.cell_prior",
+       KeyType::number,
+       "0.05",
+       0,
+       1,
+       {},
+       "Global prior: cells whose likelihood is below it are not hand candidates.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.cell_prior = n.as<double>();
+       }},
+      {"log.hand_positions_hz",
+       KeyType::number,
+       "10",
+       0,
+       100,
+       {},
+       "Rate of the live hand-position lines on standard output; 0 turns them off.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.hand_positions_hz = n.as<double>();
+       }},
+  };
+  return keys;
+}
+
+const char* type_name(const KeySpec& spec) {
+  switch (spec.type) {
+    case KeyType::boolean:
+      return "boolean (true or false)";
+    case KeyType::integer:
+      return "integer";
+    case KeyType::number:
+      return "number";
+    case KeyType::text:
+      return "text";
+    case KeyType::path:
+      return "path";
+    case KeyType::vec3:
+      return "list of 3 numbers";
+    case KeyType::choice:
+      return "one of";
+  }
+  return "value";
+}
+
+std::string format_range(const KeySpec& spec) {
+  std::ostringstream out;
+  if (spec.type == KeyType::integer || spec.type == KeyType::number || spec.type == KeyType::vec3) {
+    out << spec.min << " to " << spec.max;
+  } else if (spec.type == KeyType::choice) {
+    for (std::size_t i = 0; i < spec.choices.size(); ++i) out << (i ? ", " : "") << spec.choices[i];
+  }
+  return out.str();
+}
+
+bool is_number(const YAML::Node& node, double& value) {
+  if (!node.IsScalar()) return false;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  return std::isfinite(value);
+}
+
+// Returns the problem text, or an empty string when the node is a valid value for the key.
+std::string check_value(const KeySpec& spec, const YAML::Node& node) {
+  double value = 0;
+  const std::string expected = std::string("expected ") + type_name(spec) +
+                               (format_range(spec).empty() ? "" : " " + format_range(spec));
+  switch (spec.type) {
+    case KeyType::boolean:
+      try {
+        node.as<bool>();
+        return node.IsScalar() ? "" : "not a boolean (" + expected + ")";
+      } catch (const YAML::Exception&) {
+        return "'" + node.Scalar() + "' is not a boolean (" + expected + ")";
+      }
+    case KeyType::integer:
+      if (!is_number(node, value) || value != std::floor(value)) {
+        return "'" + (node.IsScalar() ? node.Scalar() : std::string("?")) +
+               "' is not an integer (" + expected + ")";
+      }
+      break;
+    case KeyType::number:
+      if (!is_number(node, value)) {
+        return "'" + (node.IsScalar() ? node.Scalar() : std::string("?")) + "' is not a number (" +
+               expected + ")";
+      }
+      break;
+    case KeyType::text:
+    case KeyType::path:
+      return node.IsScalar() ? "" : "not a single value (" + expected + ")";
+    case KeyType::choice:
+      if (node.IsScalar()) {
+        for (const auto& choice : spec.choices) {
+          if (node.Scalar() == choice) return "";
+        }
+      }
+      return "'" + (node.IsScalar() ? node.Scalar() : std::string("?")) + "' is not allowed (" +
+             expected + ")";
+    case KeyType::vec3:
+      if (!node.IsSequence() || node.size() != 3) return "not 3 numbers (" + expected + ")";
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (!is_number(node[i], value) || value < spec.min || value > spec.max) {
+          return "element " + std::to_string(i) + " is out of range (" + expected + ")";
+        }
+      }
+      return "";
+  }
+  if (value < spec.min || value > spec.max) {
+    std::ostringstream out;
+    out << value << " is out of range (" << expected << ")";
+    return out.str();
+  }
+  return "";
+}
+
+void collect(const YAML::Node& node, const std::string& prefix,
+             std::vector<std::pair<std::string, YAML::Node>>& leaves,
+             std::vector<ConfigProblem>& problems) {
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (entry.second.IsMap()) {
+      collect(entry.second, key, leaves, problems);
+    } else {
+      leaves.emplace_back(key, entry.second);
+    }
+  }
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::filesystem::path file, std::vector<ConfigProblem> problems)
+    : std::runtime_error([&] {
+        std::ostringstream out;
+        for (std::size_t i = 0; i < problems.size(); ++i) {
+          const auto& p = problems[i];
+          out << (i ? "\n" : "") << file.string();
+          if (p.line > 0) out << ':' << p.line << ':' << p.column;
+          out << ": " << (p.key.empty() ? "" : p.key + ": ") << p.problem;
+        }
+        return out.str();
+      }()),
+      problems_(std::move(problems)) {}
+
+DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::path& file_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file_name,
+                      {{e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
+  }
+  DaemonConfig config;
+  config.source = file_name;
+  if (root.IsNull()) return config;
+  if (!root.IsMap()) {
+    throw ConfigError(file_name, {{root.Mark().line + 1, root.Mark().column + 1, "",
+                                   "the file must be a map of sections (expected e.g. cameras:)"}});
+  }
+  std::vector<std::pair<std::string, YAML::Node>> leaves;
+  std::vector<ConfigProblem> problems;
+  collect(root, "", leaves, problems);
+  const std::filesystem::path base = file_name.parent_path();
+  for (const auto& [key, node] : leaves) {
+    const KeySpec* spec = nullptr;
+    for (const auto& s : schema()) {
+      if (key == s.key) spec = &s;
+    }
+    const int line = node.Mark().line + 1, column = node.Mark().column + 1;
+    if (spec == nullptr) {
+      problems.push_back({line, column, key, "unknown key (see docs/config.md for the keys)"});
+      continue;
+    }
+    if (node.IsNull()) continue;  // an empty value keeps the default
+    if (auto problem = check_value(*spec, node); !problem.empty()) {
+      problems.push_back({line, column, key, problem});
+      continue;
+    }
+    spec->store(config, node, base);
+  }
+  if (!config.replay_recording.empty() &&
+      !std::filesystem::exists(config.replay_recording / "recording.yaml")) {
+    problems.push_back({0, 0, "cameras.replay.recording",
+                        config.replay_recording.string() +
+                            " holds no recording.yaml (expected a handgrid-recording/1 folder)"});
+  }
+  if (!problems.empty()) throw ConfigError(file_name, std::move(problems));
+  return config;
+}
+
+DaemonConfig load_config(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) {
+    throw ConfigError(file, {{0, 0, "", "cannot read the file (expected a readable YAML file)"}});
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_config(text.str(), file);
+}
+
+std::string config_reference_markdown() {
+  std::ostringstream out;
+  out << "# handgridd configuration reference\n\n"
+      << "Generated by `handgridd --config-reference` from the schema in "
+         "`daemon/config/config_schema.cpp`. Keys are nested YAML maps; `a.b` means\n"
+         "`a:` then `b:` inside it. An empty value keeps the default.\n\n"
+      << "| key | type | default | range | description |\n|---|---|---|---|---|\n";
+  for (const auto& s : schema()) {
+    out << "| `" << s.key << "` | " << type_name(s) << " | `" << s.default_text << "` | "
+        << format_range(s) << " | " << s.help << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace handgrid::daemon

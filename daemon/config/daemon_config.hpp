@@ -1,0 +1,60 @@
+// The daemon's configuration: typed values, filled from the schema in config_schema.cpp.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace handgrid::daemon {
+
+enum class CameraBackend { replay };
+
+struct DaemonConfig {
+  std::filesystem::path source;  // file the values came from; empty for the embedded default
+
+  CameraBackend camera_backend = CameraBackend::replay;
+  std::filesystem::path replay_recording;  // empty: the embedded simulated recording
+  bool replay_loop = true;
+  bool replay_recorded_speed = true;
+  std::int64_t pairing_tolerance_us = 8333;
+
+  cv::Vec3d grid_origin_m{0.3, -0.1, 0.0};
+  cv::Vec3d grid_size_m{1.1, 0.5, 0.3};
+  double grid_step_m = 0.05;
+  double hand_cube_m = 0.05;
+
+  int scale_level = 1;
+  double skin_threshold = 0.4;
+  double cell_prior = 0.05;
+
+  double hand_positions_hz = 10.0;
+};
+
+struct ConfigProblem {
+  int line = 0;  // 1-based; 0 when the problem is with the file as a whole
+  int column = 0;
+  std::string key;
+  std::string problem;
+};
+
+// Thrown with every problem of one file, so the integrator fixes them all in one round.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::filesystem::path file, std::vector<ConfigProblem> problems);
+  const std::vector<ConfigProblem>& problems() const { return problems_; }
+
+ private:
+  std::vector<ConfigProblem> problems_;
+};
+
+// Reads and validates a YAML file; relative paths in it are relative to the file's folder.
+DaemonConfig load_config(const std::filesystem::path& file);
+// Validates YAML text as if read from `file_name` (for tests and `config check`).
+DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::path& file_name);
+// The reference page of every key: type, default, range and description, as Markdown.
+std::string config_reference_markdown();
+
+}  // namespace handgrid::daemon

@@ -1,0 +1,59 @@
+// Wiring from configuration to cameras and tracker.
+#include "daemon/daemon_setup.hpp"
+
+#include "base/install_paths.hpp"
+#include "drivers/camera/replay/replay_camera.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+namespace handgrid::daemon {
+
+DaemonConfig resolve_config(const std::string& explicit_file) {
+  if (!explicit_file.empty()) return load_config(explicit_file);
+  const auto installed = config_dir() / "handgrid.yaml";
+  if (std::filesystem::exists(installed)) return load_config(installed);
+  return DaemonConfig{};
+}
+
+tracker::TrackerConfig tracker_config_from(const DaemonConfig& config) {
+  tracker::TrackerConfig t;
+  t.grid.origin_m = config.grid_origin_m;
+  t.grid.size_m = config.grid_size_m;
+  t.grid.step_m = config.grid_step_m;
+  t.grid.hand_cube_m = config.hand_cube_m;
+  t.scale_level = config.scale_level;
+  t.skin_threshold = static_cast<float>(config.skin_threshold);
+  t.cell_prior = static_cast<float>(config.cell_prior);
+  return t;
+}
+
+RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options) {
+  const std::filesystem::path recording_dir = config.replay_recording.empty()
+                                                  ? share_dir() / "recordings" / "sim-default"
+                                                  : config.replay_recording;
+  auto recording = std::make_shared<const formats::RecordingReader>(
+      formats::RecordingReader::open(recording_dir));
+  auto clock = std::make_shared<const drivers::ReplayClock>();
+  std::vector<std::unique_ptr<drivers::Camera>> cameras;
+  for (std::size_t i = 0; i < recording->info().cameras.size(); ++i) {
+    cameras.push_back(std::make_unique<drivers::ReplayCamera>(
+        recording, i, drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed},
+        clock));
+  }
+  PipelineOptions pipeline_options = options;
+  pipeline_options.pairing_tolerance_us = config.pairing_tolerance_us;
+
+  std::ostringstream description;
+  description << "replay of " << recording_dir.string() << " (" << recording->frames().size()
+              << " frame pairs at " << recording->info().fps << " fps"
+              << (config.replay_loop ? ", looping" : "") << "), config "
+              << (config.source.empty() ? std::string("embedded default") : config.source.string());
+  RunningPipeline running;
+  running.pipeline = std::make_unique<TrackingPipeline>(
+      std::move(cameras), recording->calibration(), tracker_config_from(config), pipeline_options);
+  running.description = description.str();
+  return running;
+}
+
+}  // namespace handgrid::daemon

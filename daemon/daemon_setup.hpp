@@ -1,0 +1,24 @@
+// Turns a validated configuration into running parts: which file, which cameras, which tracker.
+#pragma once
+
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/pipeline/tracking_pipeline.hpp"
+
+#include <memory>
+#include <string>
+
+namespace handgrid::daemon {
+
+// explicit_file empty: <config_dir>/handgrid.yaml when present, else the embedded default.
+DaemonConfig resolve_config(const std::string& explicit_file);
+
+struct RunningPipeline {
+  std::unique_ptr<TrackingPipeline> pipeline;
+  std::string description;  // one line for the log: source, cameras, grid
+};
+
+RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options);
+
+tracker::TrackerConfig tracker_config_from(const DaemonConfig& config);
+
+}  // namespace handgrid::daemon

@@ -1,0 +1,123 @@
+// handgridd: the appliance's daemon. Opens the cameras named in the configuration (a replay of
+// the embedded simulated recording by default), tracks both hands and reports them.
+#include "base/command_line.hpp"
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/daemon_setup.hpp"
+#include "daemon/pipeline/tracking_pipeline.hpp"
+#include "formats/format_error.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+
+namespace {
+
+using handgrid::daemon::PipelineSnapshot;
+
+void print_hand(const char* name, const handgrid::daemon::HandSnapshot& hand) {
+  if (hand.valid) {
+    std::printf(" %s=(%6.3f %6.3f %6.3f)", name, hand.position_m[0], hand.position_m[1],
+                hand.position_m[2]);
+  } else {
+    std::printf(" %s=(  --     --     -- )", name);
+  }
+}
+
+void print_snapshot(const PipelineSnapshot& s) {
+  std::printf("t=%8.3fs pairs=%6llu fps=%5.1f track=%6.2fms", static_cast<double>(s.t_us) * 1e-6,
+              static_cast<unsigned long long>(s.pairs_processed), s.fps, s.track_us * 1e-3);
+  print_hand("left", s.left);
+  print_hand("right", s.right);
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+int run(const std::vector<std::string>& args) {
+  handgrid::CommandLine cli("handgridd",
+                            "Tracks both hands of the worker with two cameras and reports them.\n"
+                            "Without --config it uses <prefix>/etc/handgrid/handgrid.yaml when "
+                            "present, else the embedded\ndefault: a looping replay of the "
+                            "simulated recording shipped in share/handgrid.");
+  cli.option("config", "FILE", "configuration file (YAML)")
+      .flag("check-config", "validate the configuration, print every problem, exit 0 or 1")
+      .flag("config-reference", "print the reference of every configuration key (Markdown)")
+      .option("pairs", "N", "stop after N frame pairs (0: run until SIGINT/SIGTERM)", "0")
+      .flag("version", "print the version and exit");
+  if (!cli.parse(args)) return 0;
+  if (cli.get_flag("version")) {
+    std::cout << "handgridd " << HANDGRID_VERSION << "\n";
+    return 0;
+  }
+  if (cli.get_flag("config-reference")) {
+    std::cout << handgrid::daemon::config_reference_markdown();
+    return 0;
+  }
+
+  const handgrid::daemon::DaemonConfig config =
+      handgrid::daemon::resolve_config(cli.has("config") ? cli.get("config") : std::string());
+  if (cli.get_flag("check-config")) {
+    std::cout << "handgridd: configuration "
+              << (config.source.empty() ? std::string("(embedded default)")
+                                        : config.source.string())
+              << " is valid\n";
+    return 0;
+  }
+
+  // Block the stop signals in every thread; the main thread takes them with sigtimedwait, so a
+  // stop is handled outside any signal handler.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  handgrid::daemon::PipelineOptions options;
+  options.max_pairs = static_cast<std::uint64_t>(cli.get_int("pairs", 0, 1'000'000'000));
+  auto pipeline = handgrid::daemon::make_pipeline(config, options);
+  std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
+            << "handgridd: tracking; Ctrl-C stops" << std::endl;
+  pipeline.pipeline->start();
+
+  const double print_hz = config.hand_positions_hz;
+  const long period_ns = print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L;
+  const timespec wait{period_ns / 1'000'000'000L, period_ns % 1'000'000'000L};
+  std::uint64_t last_printed = 0;
+  int signal_number = 0;
+  while (!pipeline.pipeline->finished()) {
+    signal_number = sigtimedwait(&stop_signals, nullptr, &wait);
+    if (signal_number > 0) break;
+    const PipelineSnapshot& snapshot = pipeline.pipeline->snapshot();
+    if (print_hz > 0 && snapshot.pairs_processed != last_printed) {
+      print_snapshot(snapshot);
+      last_printed = snapshot.pairs_processed;
+    }
+  }
+  pipeline.pipeline->stop();
+  const PipelineSnapshot& last = pipeline.pipeline->snapshot();
+  if (last.pairs_processed != last_printed) print_snapshot(last);
+  std::cout << "handgridd: stopped" << (signal_number > 0 ? " on signal" : "") << " after "
+            << last.pairs_processed << " frame pairs (" << last.capture_dropped
+            << " frames dropped, " << last.unpaired_dropped << " unpaired)" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const handgrid::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const handgrid::daemon::ConfigError& e) {
+    std::cerr << e.what() << "\nhandgridd: configuration rejected; nothing was started\n";
+    return 1;
+  } catch (const handgrid::formats::FormatError& e) {
+    std::cerr << "handgridd: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "handgridd: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,128 @@
+// Threads of the data path and the per-pair tracking step.
+#include "daemon/pipeline/tracking_pipeline.hpp"
+
+#include "drivers/camera/frame_pairer.hpp"
+
+#include <chrono>
+
+namespace handgrid::daemon {
+namespace {
+
+// Two frames per camera in flight are enough to pair across small timing differences; more would
+// only add latency.
+constexpr std::size_t kFramesInFlight = 2;
+constexpr auto kPollTimeout = std::chrono::milliseconds(100);
+
+void copy_hand(const tracker::HandEstimate& hand, HandSnapshot& out) {
+  out.valid = hand.valid;
+  for (int i = 0; i < 3; ++i) {
+    out.position_m[i] = hand.position_m[i];
+    out.velocity_m_s[i] = hand.velocity_m_s[i];
+  }
+}
+
+}  // namespace
+
+TrackingPipeline::TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras,
+                                   const RigCalibration& rig,
+                                   const tracker::TrackerConfig& tracker_config,
+                                   PipelineOptions options)
+    : cameras_(std::move(cameras)),
+      tracker_(rig, tracker_config, tracker::SkinModel::default_model()),
+      options_(options) {
+  for (std::size_t i = 0; i < cameras_.size(); ++i) {
+    queues_.push_back(std::make_unique<FrameQueue<QueuedFrame>>(kFramesInFlight));
+  }
+}
+
+TrackingPipeline::~TrackingPipeline() { stop(); }
+
+void TrackingPipeline::start() {
+  for (auto& camera : cameras_) camera->start();
+  tracking_thread_ = std::thread([this] { tracking_loop(); });
+  for (std::size_t i = 0; i < cameras_.size(); ++i) {
+    capture_threads_.emplace_back([this, i] { capture_loop(i); });
+  }
+}
+
+void TrackingPipeline::stop() {
+  stopping_ = true;
+  for (auto& queue : queues_) queue->close();
+  for (auto& thread : capture_threads_) {
+    if (thread.joinable()) thread.join();
+  }
+  capture_threads_.clear();
+  if (tracking_thread_.joinable()) tracking_thread_.join();
+  for (auto& camera : cameras_) camera->stop();
+}
+
+void TrackingPipeline::capture_loop(std::size_t camera) {
+  const WhenFull when_full = cameras_[camera]->is_live() ? WhenFull::drop_oldest : WhenFull::wait;
+  drivers::CameraFrame frame;
+  while (!stopping_) {
+    const auto status = cameras_[camera]->next(frame, kPollTimeout);
+    if (status == drivers::CaptureStatus::frame) {
+      if (!queues_[camera]->push({std::move(frame), false}, when_full)) return;
+      frame = {};
+    } else if (status == drivers::CaptureStatus::finished) {
+      queues_[camera]->push({{}, true}, WhenFull::wait);
+      return;
+    }
+  }
+}
+
+void TrackingPipeline::tracking_loop() {
+  drivers::FramePairer pairer(options_.pairing_tolerance_us);
+  std::vector<cv::Mat> images(cameras_.size());
+  std::uint64_t pairs = 0;
+  double fps = 0, track_us = 0;
+  auto last_pair_time = std::chrono::steady_clock::now();
+  bool stream_ended = false;
+  while (!stopping_ && !stream_ended) {
+    // Take a frame from each camera the pairer holds nothing of: the side that is behind.
+    for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
+      if (pairer.pending(camera) > 0) continue;
+      auto queued = queues_[camera]->pop_for(kPollTimeout);
+      if (!queued) continue;
+      // Once a finite source has ended its partner's frames cannot pair any more.
+      if (queued->end_of_stream) {
+        stream_ended = true;
+        break;
+      }
+      pairer.push(camera, std::move(queued->frame));
+    }
+    while (auto pair = pairer.pop()) {
+      for (std::size_t i = 0; i < images.size(); ++i) images[i] = pair->frames[i].image;
+      const auto begin = std::chrono::steady_clock::now();
+      const tracker::TrackedHands hands = tracker_.update(images, pair->t_us);
+      const auto end = std::chrono::steady_clock::now();
+
+      // Exponential smoothing over about 30 pairs keeps the console figures steady.
+      const double alpha = pairs == 0 ? 1.0 : 1.0 / 30.0;
+      const double period_s = std::chrono::duration<double>(end - last_pair_time).count();
+      if (pairs > 0 && period_s > 0) fps += alpha * (1.0 / period_s - fps);
+      track_us +=
+          alpha * (std::chrono::duration<double, std::micro>(end - begin).count() - track_us);
+      last_pair_time = end;
+
+      PipelineSnapshot& snapshot = snapshots_.next();
+      snapshot.pairs_processed = ++pairs;
+      snapshot.t_us = pair->t_us;
+      snapshot.fps = fps;
+      snapshot.track_us = track_us;
+      copy_hand(hands.left, snapshot.left);
+      copy_hand(hands.right, snapshot.right);
+      snapshot.capture_dropped = pairer.counters().overflow_dropped;
+      for (const auto& queue : queues_) snapshot.capture_dropped += queue->dropped();
+      snapshot.unpaired_dropped = pairer.counters().unpaired_dropped;
+      snapshots_.publish();
+      if (options_.max_pairs != 0 && pairs >= options_.max_pairs) {
+        finished_ = true;
+        return;
+      }
+    }
+  }
+  finished_ = true;
+}
+
+}  // namespace handgrid::daemon

@@ -1,0 +1,59 @@
+// The daemon's data path: one capture thread per camera, pairing, and the tracking loop, which
+// publishes a snapshot after every pair. Data flows one way; readers never stall the loop.
+#pragma once
+
+#include "algorithms/geometry/camera_model.hpp"
+#include "algorithms/tracker/hand_tracker.hpp"
+#include "daemon/pipeline/frame_queue.hpp"
+#include "daemon/pipeline/pipeline_snapshot.hpp"
+#include "daemon/pipeline/snapshot_buffer.hpp"
+#include "drivers/camera/camera.hpp"
+
+#include <atomic>
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace handgrid::daemon {
+
+struct PipelineOptions {
+  std::int64_t pairing_tolerance_us = 8333;
+  std::uint64_t max_pairs = 0;  // stop after this many pairs; 0 runs until stop()
+};
+
+class TrackingPipeline {
+ public:
+  TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras, const RigCalibration& rig,
+                   const tracker::TrackerConfig& tracker_config, PipelineOptions options);
+  ~TrackingPipeline();
+  TrackingPipeline(const TrackingPipeline&) = delete;
+  TrackingPipeline& operator=(const TrackingPipeline&) = delete;
+
+  void start();
+  void stop();
+  // True once the loop has ended on its own (finite source or max_pairs reached).
+  bool finished() const { return finished_.load(); }
+  // Latest snapshot. One reader thread only (the daemon's main thread).
+  const PipelineSnapshot& snapshot() { return snapshots_.latest(); }
+
+ private:
+  struct QueuedFrame {
+    drivers::CameraFrame frame;
+    bool end_of_stream = false;
+  };
+  void capture_loop(std::size_t camera);
+  void tracking_loop();
+
+  std::vector<std::unique_ptr<drivers::Camera>> cameras_;
+  tracker::HandTracker tracker_;
+  PipelineOptions options_;
+  // One queue per camera, so that one camera running ahead can never crowd out the other's frames.
+  std::vector<std::unique_ptr<FrameQueue<QueuedFrame>>> queues_;
+  SnapshotBuffer<PipelineSnapshot> snapshots_;
+  std::atomic<bool> stopping_{false};
+  std::atomic<bool> finished_{false};
+  std::vector<std::thread> capture_threads_;
+  std::thread tracking_thread_;
+};
+
+}  // namespace handgrid::daemon
