@@ -26,10 +26,13 @@ find_package(Threads REQUIRED)
 
 # Warnings are errors on our own code only; third-party headers come in as SYSTEM includes.
 function(handgrid_target_defaults target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # -Wrestrict is off: GCC 12 reports impossible overlaps inside std::string concatenation when
+  # optimising (GCC bugs 105329, 105651), which would fail any code that builds a message.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-restrict)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(algorithms)
 add_subdirectory(formats)
 add_subdirectory(simulator)

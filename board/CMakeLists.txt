@@ -1,1 +1,2 @@
-# Filled in as this area lands.
+file(GLOB HANDGRID_BOARD_FILES ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+install(FILES ${HANDGRID_BOARD_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/handgrid/board)

@@ -1,1 +1,1 @@
-# Filled in as this area lands.
+install(FILES handgridd.service DESTINATION lib/systemd/system)

@@ -1,1 +1,13 @@
-# Filled in as this area lands.
+# One short simulated recording, made once before the tests that replay it (each test case runs
+# in its own process, so they cannot share one made inside the test binary).
+set(HANDGRID_PROGRAMS_RECORDING ${CMAKE_CURRENT_BINARY_DIR}/programs-recording)
+add_test(NAME Programs.SimulateShortRecording
+         COMMAND sh -c "rm -rf '${HANDGRID_PROGRAMS_RECORDING}' && '$<TARGET_FILE:handgrid>' simulate --out '${HANDGRID_PROGRAMS_RECORDING}' --seconds 1.5 --seed 7 --jpeg")
+set_tests_properties(Programs.SimulateShortRecording PROPERTIES FIXTURES_SETUP programs_recording)
+
+handgrid_add_test(handgrid_programs_tests SOURCES programs_test.cpp LIBS handgrid_formats
+                  PROPERTIES FIXTURES_REQUIRED programs_recording)
+target_compile_definitions(handgrid_programs_tests PRIVATE
+  HANDGRID_PROGRAMS_RECORDING="${HANDGRID_PROGRAMS_RECORDING}")
+# The programs under test must be built before the tests run.
+add_dependencies(handgrid_programs_tests handgrid handgridd)

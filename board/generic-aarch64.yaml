@@ -1,0 +1,16 @@
+# Any 64-bit ARM board running a Debian 12 based OS, with the lights on a USB GPIO expander or
+# the SoC's first GPIO chip, a USB CAN adapter (gs_usb) and a USB serial console.
+board: generic-aarch64
+gpio:
+  chip_label: ""          # empty: the first chip, /dev/gpiochip0
+  lights: {running: 0, degraded: 1, fault: 2}
+console:
+  uart: /dev/ttyUSB1
+  baud: 115200
+can:
+  interface: can0
+rs485:
+  port: /dev/ttyUSB0
+cameras:
+  cam0: ""                # empty: match by the udev names /dev/handgrid-cam0 and -cam1
+  cam1: ""

@@ -1,0 +1,16 @@
+# Raspberry Pi 5. The header's GPIOs sit on the RP1 south-bridge, a different chip with a
+# different label than the Pi 4's; the BCM GPIO numbers are still the line offsets.
+board: raspberry-pi-5
+gpio:
+  chip_label: pinctrl-rp1
+  lights: {running: 17, degraded: 27, fault: 22}
+console:
+  uart: /dev/ttyAMA0      # header pins 8 and 10 (dtparam=uart0); ttyAMA10 is the debug header
+  baud: 115200
+can:
+  interface: can0
+rs485:
+  port: /dev/ttyUSB0
+cameras:
+  cam0: platform-1000120000.pcie-pci-0000:01:00.0-usb-0:1:1.0
+  cam1: platform-1000120000.pcie-pci-0000:01:00.0-usb-0:2:1.0

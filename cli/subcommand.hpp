@@ -1,0 +1,22 @@
+// The `handgrid` tool's subcommands: each is a function from its arguments to an exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace handgrid::cli {
+
+using Arguments = std::vector<std::string>;
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(const Arguments& args);
+};
+
+const std::vector<Subcommand>& subcommands();
+
+int run_simulate(const Arguments& args);
+int run_simulate_trajectories(const Arguments& args);
+
+}  // namespace handgrid::cli

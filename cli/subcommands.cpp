@@ -1,0 +1,17 @@
+// The table of subcommands, in the order `handgrid --help` lists them.
+#include "cli/subcommand.hpp"
+
+namespace handgrid::cli {
+
+const std::vector<Subcommand>& subcommands() {
+  static const std::vector<Subcommand> table = {
+      {"simulate", "render a simulated two-camera recording of the tower task, with truth",
+       run_simulate},
+      {"simulate-trajectories",
+       "write a labelled trajectory dataset of simulated subjects (for training)",
+       run_simulate_trajectories},
+  };
+  return table;
+}
+
+}  // namespace handgrid::cli

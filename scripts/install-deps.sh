@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs everything handgrid needs to build and test, from Debian 12's own packages only.
+# Idempotent: when every package is already installed it touches nothing and needs no network.
+set -euo pipefail
+
+usage() {
+  cat <<'USAGE'
+Usage: scripts/install-deps.sh [--help]
+Installs the Debian 12 packages that build and test handgrid (compilers, CMake, OpenCV, Eigen,
+yaml-cpp, GoogleTest, Google Benchmark, clang-format). Runs apt-get only for what is missing.
+Needs root (or sudo).
+USAGE
+}
+case "${1:-}" in
+  -h | --help) usage; exit 0 ;;
+  "") ;;
+  *) echo "install-deps.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+esac
+
+packages=(
+  build-essential g++ cmake ninja-build pkg-config git clang-format
+  libopencv-dev libeigen3-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = installed ] || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: run as root or install sudo" >&2; exit 1; }
+  sudo_cmd=(sudo)
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
