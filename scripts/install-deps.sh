@@ -6,9 +6,8 @@ set -euo pipefail
 usage() {
   cat <<'USAGE'
 Usage: scripts/install-deps.sh [--help]
-Installs the Debian 12 packages that build and test handgrid (compilers, CMake, OpenCV, Eigen,
-yaml-cpp, GoogleTest, Google Benchmark, clang-format). Runs apt-get only for what is missing.
-Needs root (or sudo).
+Installs the Debian 12 packages that build and test handgrid, listed by purpose in
+scripts/packages/*.txt. Runs apt-get only for what is missing. Needs root (or sudo).
 USAGE
 }
 case "${1:-}" in
@@ -17,11 +16,14 @@ case "${1:-}" in
   *) echo "install-deps.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
 esac
 
-packages=(
-  build-essential g++ cmake ninja-build pkg-config git clang-format
-  libopencv-dev libeigen3-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev googletest libbenchmark-dev
-)
+# One list per purpose in scripts/packages/*.txt, one package a line, '#' starts a comment.
+packages=()
+for list in "$(dirname "$0")"/packages/*.txt; do
+  while read -r line; do
+    line=${line%%#*}
+    for p in $line; do packages+=("$p"); done
+  done < "$list"
+done
 
 missing=()
 for p in "${packages[@]}"; do
