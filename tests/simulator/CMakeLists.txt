@@ -1,2 +1,3 @@
 add_subdirectory(motion)
 add_subdirectory(render)
+add_subdirectory(workbench)
