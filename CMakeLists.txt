@@ -19,6 +19,14 @@ option(HANDGRID_BUILD_TESTS "Build the GoogleTest suite and register it with CTe
 option(HANDGRID_BUILD_BENCHMARKS "Build the Google Benchmark cases" ON)
 option(HANDGRID_DEFAULT_RECORDING "Generate the simulated recording the daemon replays by default" ON)
 
+set(HANDGRID_SANITIZERS "" CACHE STRING
+    "Comma-separated -fsanitize= list for every target, e.g. address,undefined (the asan preset)")
+if(HANDGRID_SANITIZERS)
+  add_compile_options(-fsanitize=${HANDGRID_SANITIZERS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HANDGRID_SANITIZERS})
+endif()
+
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d video)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -29,6 +37,11 @@ function(handgrid_target_defaults target)
   # -Wrestrict is off: GCC 12 reports impossible overlaps inside std::string concatenation when
   # optimising (GCC bugs 105329, 105651), which would fail any code that builds a message.
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-restrict)
+  # The sanitizers' instrumentation makes GCC 12 report uninitialised members inside libstdc++'s
+  # own std::regex and std::function; the sanitizers themselves check what this warning guesses.
+  if(HANDGRID_SANITIZERS)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 
