@@ -45,4 +45,6 @@ fi
 echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# INITRD=No: the kernel of scripts/packages/vm.txt only boots the test VM, on tests/vm's own
+# initramfs; without it Debian's kernel hook spends minutes building an initrd nothing uses.
+"${sudo_cmd[@]}" env INITRD=No apt-get install -y -qq --no-install-recommends "${missing[@]}"

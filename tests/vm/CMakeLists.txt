@@ -1,0 +1,42 @@
+# Tests against real kernel drivers (vcan, gpio-sim, vivid, v4l2loopback), run inside a QEMU VM
+# because the build machines' kernels have none of them (README.md). Fixtures: vm.image builds
+# the initramfs and modules into ${vm_cache}, vm.suite boots the VM once and runs every case of
+# every binary below; each case is then its own CTest test that reports its in-VM result.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBGPIOD REQUIRED IMPORTED_TARGET libgpiod)
+
+set(vm_cache ${CMAKE_CURRENT_BINARY_DIR}/cache)
+set(vm_results ${CMAKE_CURRENT_BINARY_DIR}/results)
+set(vm_binaries "")
+
+# handgrid_add_vm_test(NAME SOURCES ... LIBS ...): a GoogleTest binary that runs inside the VM.
+function(handgrid_add_vm_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  handgrid_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES
+    CROSSCOMPILING_EMULATOR "${CMAKE_CURRENT_SOURCE_DIR}/vm-result.sh;${vm_results}")
+  gtest_discover_tests(${name} TEST_PREFIX vm. DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS vm FIXTURES_REQUIRED handgrid_vm_suite TIMEOUT 30)
+  set(vm_binaries ${vm_binaries} $<TARGET_FILE:${name}> PARENT_SCOPE)
+endfunction()
+
+handgrid_add_vm_test(handgrid_vm_can_tests SOURCES can_raw_socket_test.cpp)
+handgrid_add_vm_test(handgrid_vm_gpio_tests SOURCES gpio_line_test.cpp gpio_sim_pin.cpp
+  LIBS PkgConfig::LIBGPIOD)
+handgrid_add_vm_test(handgrid_vm_v4l2_tests
+  SOURCES vivid_capture_test.cpp loopback_capture_test.cpp v4l2_device.cpp)
+
+add_test(NAME vm.image
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-image.sh --cache ${vm_cache})
+set_tests_properties(vm.image PROPERTIES
+  LABELS vm FIXTURES_SETUP handgrid_vm_image TIMEOUT 900 PROCESSORS 2)
+
+# The VM's two CPUs take both cores: PROCESSORS keeps ctest -j2 from running anything beside it.
+add_test(NAME vm.suite
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-vm.sh --cache ${vm_cache} --results ${vm_results}
+          --timeout 240 ${vm_binaries})
+set_tests_properties(vm.suite PROPERTIES
+  LABELS vm FIXTURES_REQUIRED handgrid_vm_image FIXTURES_SETUP handgrid_vm_suite
+  TIMEOUT 300 PROCESSORS 2)
