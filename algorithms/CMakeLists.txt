@@ -8,3 +8,4 @@ handgrid_target_defaults(handgrid_algorithms)
 target_link_libraries(handgrid_algorithms PUBLIC opencv_core opencv_imgproc opencv_calib3d
                       opencv_video Eigen3::Eigen)
 add_subdirectory(tracker)
+add_subdirectory(recognition)

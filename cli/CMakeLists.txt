@@ -5,12 +5,43 @@ add_executable(handgrid
   progress_line.cpp
   commands/simulate.cpp
   commands/simulate_trajectories.cpp
+  commands/train.cpp
+  commands/evaluate.cpp
+  commands/decode.cpp
+  recognition_data.cpp
+  workflow_plot.cpp
 )
 handgrid_target_defaults(handgrid)
 target_compile_definitions(handgrid PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid PRIVATE handgrid_base handgrid_formats handgrid_sim_motion
                       handgrid_sim_render handgrid_tracker)
 install(TARGETS handgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The recogniser's default grammar, beside the binary in the build tree as in a prefix.
+configure_file(${PROJECT_SOURCE_DIR}/models/tower-task.grammar.yaml
+               ${HANDGRID_BUILD_SHARE_DIR}/tower-task.grammar.yaml COPYONLY)
+install(FILES ${PROJECT_SOURCE_DIR}/models/tower-task.grammar.yaml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/handgrid)
+
+# The recogniser's default model, trained by the tool just built on 22 simulated subjects (the
+# paper's count after exclusions); about 15 s on one core. `handgrid decode` uses it by default.
+option(HANDGRID_DEFAULT_MODEL "Train the recogniser's default model at build time" ON)
+if(HANDGRID_DEFAULT_MODEL)
+  set(HANDGRID_TRAINING_DIR ${CMAKE_BINARY_DIR}/recognition-training)
+  set(HANDGRID_DEFAULT_MODEL_FILE ${HANDGRID_BUILD_SHARE_DIR}/tower-task.model.yaml)
+  add_custom_command(
+    OUTPUT ${HANDGRID_DEFAULT_MODEL_FILE}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${HANDGRID_TRAINING_DIR}
+    COMMAND handgrid simulate-trajectories --out ${HANDGRID_TRAINING_DIR} --subjects 22
+            --towers 6 --seed 1
+    COMMAND handgrid train ${HANDGRID_TRAINING_DIR} --out ${HANDGRID_DEFAULT_MODEL_FILE}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${HANDGRID_TRAINING_DIR}
+    DEPENDS handgrid ${PROJECT_SOURCE_DIR}/models/tower-task.grammar.yaml
+    COMMENT "Training the recogniser's default model on simulated trajectories"
+    VERBATIM)
+  add_custom_target(handgrid_default_model ALL DEPENDS ${HANDGRID_DEFAULT_MODEL_FILE})
+  install(FILES ${HANDGRID_DEFAULT_MODEL_FILE} DESTINATION ${CMAKE_INSTALL_DATADIR}/handgrid)
+endif()
 
 # The simulated recording handgridd replays by default, rendered by the tool just built, in the
 # same place relative to bin/ as in an installed prefix.

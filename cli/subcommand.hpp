@@ -18,5 +18,8 @@ const std::vector<Subcommand>& subcommands();
 
 int run_simulate(const Arguments& args);
 int run_simulate_trajectories(const Arguments& args);
+int run_train(const Arguments& args);
+int run_evaluate(const Arguments& args);
+int run_decode(const Arguments& args);
 
 }  // namespace handgrid::cli

@@ -10,6 +10,11 @@ const std::vector<Subcommand>& subcommands() {
       {"simulate-trajectories",
        "write a labelled trajectory dataset of simulated subjects (for training)",
        run_simulate_trajectories},
+      {"train", "train the assembly-step recogniser on a labelled trajectory dataset", run_train},
+      {"evaluate", "cross-validate the recogniser by subject: accuracy, confusion, plot",
+       run_evaluate},
+      {"decode", "decode both hands' assembly steps from track.csv with a trained model",
+       run_decode},
   };
   return table;
 }

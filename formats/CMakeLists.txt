@@ -7,6 +7,8 @@ add_library(handgrid_formats STATIC
   csv_table.cpp
   format_error.cpp
   frames_file.cpp
+  grammar_file.cpp
+  model_file.cpp
   number_text.cpp
   recording.cpp
   recording_info_file.cpp
@@ -20,3 +22,5 @@ add_library(handgrid_formats STATIC
 handgrid_target_defaults(handgrid_formats)
 target_link_libraries(handgrid_formats PUBLIC handgrid_algorithms opencv_core opencv_imgcodecs
                       yaml-cpp)
+# Model and grammar files (model_file.cpp, grammar_file.cpp) hold the recogniser's types.
+target_link_libraries(handgrid_formats PUBLIC handgrid_recognition)

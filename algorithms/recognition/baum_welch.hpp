@@ -1,0 +1,44 @@
+// Training of one action's left-to-right HMM from its labelled segments: segmental
+// initialisation (each segment cut evenly among the states), then Baum-Welch in log space with a
+// variance floor, until the log likelihood per frame stops improving.
+#pragma once
+
+#include "algorithms/recognition/left_right_hmm.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace handgrid::recognition {
+
+struct HmmTrainingOptions {
+  int states = 6;
+  // In normalised feature units; keeps a state that saw a zone always off from turning the
+  // zone into a hard constraint.
+  double variance_floor = 0.2;
+  int max_iterations = 25;
+  // Stop when the log likelihood per frame improves by less than this (nats).
+  double tolerance_per_frame = 1e-4;
+};
+
+struct HmmTrainingReport {
+  int iterations = 0;
+  bool converged = false;
+  double log_likelihood_per_frame = 0.0;
+  int segments_used = 0;     // long enough for the model's shortest path
+  int segments_skipped = 0;  // too short
+};
+
+// Each segment is one occurrence of the action, frames as columns.
+LeftRightHmm segmental_initialisation(const std::vector<Eigen::MatrixXd>& segments,
+                                      const HmmTrainingOptions& options);
+
+// One re-estimation step; returns the total log likelihood before the update.
+double baum_welch_step(LeftRightHmm& hmm, const std::vector<Eigen::MatrixXd>& segments,
+                       double variance_floor);
+
+LeftRightHmm train_left_right_hmm(const std::vector<Eigen::MatrixXd>& segments,
+                                  const HmmTrainingOptions& options,
+                                  HmmTrainingReport* report = nullptr);
+
+}  // namespace handgrid::recognition

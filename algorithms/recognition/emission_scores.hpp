@@ -1,0 +1,45 @@
+// Per-frame log emission scores of every state of a composite HMM, in the two arithmetics the
+// decoders run in. The fixed-point one is the run-time path: features quantised to 1/256, the
+// quadratic form in 64-bit integers, scores in 1/1024 nat (trellis.hpp).
+#pragma once
+
+#include "algorithms/recognition/composite_hmm.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace handgrid::recognition {
+
+class FloatEmissionScores {
+ public:
+  explicit FloatEmissionScores(const CompositeHmm& model);
+  // x is a normalised feature vector; out gets one score per trellis state.
+  void compute(const Eigen::VectorXd& x, std::vector<double>& out) const;
+
+ private:
+  std::vector<Eigen::VectorXd> mean_;
+  std::vector<Eigen::VectorXd> half_inverse_variance_;
+  std::vector<double> log_normaliser_;
+};
+
+inline constexpr int kFeatureFractionBits = 8;  // features and means in 1/256
+inline constexpr int kWeightFractionBits = 16;  // 0.5 / variance in 1/65536
+// Bounds the 64-bit quadratic form (and a stack buffer) for any variance above 1e-3.
+inline constexpr int kMaxFixedDimension = 64;
+
+class FixedEmissionScores {
+ public:
+  explicit FixedEmissionScores(const CompositeHmm& model);
+  void compute(const Eigen::VectorXd& x, std::vector<std::int32_t>& out) const;
+  int dimension() const { return dimension_; }
+
+ private:
+  int dimension_ = 0;
+  std::vector<std::int32_t> mean_;    // states x dimension
+  std::vector<std::int64_t> weight_;  // states x dimension
+  std::vector<std::int32_t> log_normaliser_;
+};
+
+}  // namespace handgrid::recognition

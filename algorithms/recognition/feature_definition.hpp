@@ -1,0 +1,64 @@
+// How the feature vector is made from both palms' positions (paper IV-V, "hand sensors"): per
+// hand the smoothed velocity, acceleration and jerk, then one 0/1 activation per table zone of
+// that hand — three for the right hand, two for the left (no cube vendor): five zone dimensions
+// in all. Both hands' HMMs see the whole vector, as in the paper, so that holding the tower while
+// the other hand assembles looks different from hovering idle beside it. Position itself is
+// left out so that the models do not depend on where the workspace stands.
+#pragma once
+
+#include "algorithms/recognition/hand_side.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace handgrid::recognition {
+
+// A world-frame box; a zone is active while the palm is inside it.
+struct ZoneBox {
+  std::string name;
+  cv::Vec3d min_m{};
+  cv::Vec3d max_m{};
+  bool contains(const cv::Vec3d& p_m) const;
+};
+
+inline constexpr int kKinematicDimensions = 9;  // velocity, acceleration, jerk; x y z each
+
+struct FeatureDefinition {
+  double fps = 60.0;
+  // Half-width in frames of the binomial smoothing applied before each of the three differences;
+  // each stage then looks smoothing_half_width + 1 frames ahead.
+  int smoothing_half_width = 2;
+  // Gaps of up to this many invalid frames are bridged by linear interpolation (the tracker lost
+  // the hand briefly); longer gaps hold the last position, which reads as a resting hand
+  // (gap_bridge.hpp).
+  int max_bridged_gap = 2;
+  // Zone names per hand, in feature order; looked up by name in the run-time zone list.
+  std::vector<std::string> left_zones;
+  std::vector<std::string> right_zones;
+
+  const std::vector<std::string>& zones(HandSide hand) const {
+    return hand == HandSide::left ? left_zones : right_zones;
+  }
+  // Beyond the paper: per zone also the seconds since the palm entered it (0 outside, at most
+  // zone_dwell_cap_s). Causal, so it costs no latency; it tells a hand that just arrived at the
+  // tower (placing) from one that has hovered there for a while (idle).
+  bool zone_dwell = false;
+  double zone_dwell_cap_s = 3.0;
+
+  int hand_dimension(HandSide hand) const {
+    return kKinematicDimensions + static_cast<int>(zones(hand).size()) * (zone_dwell ? 2 : 1);
+  }
+  // The left hand's block, then the right hand's.
+  int dimension() const { return hand_dimension(HandSide::left) + hand_dimension(HandSide::right); }
+  // Frames between a position entering the extractor and its feature leaving it.
+  int lookahead_frames() const { return max_bridged_gap + 3 * (smoothing_half_width + 1); }
+  // Names of the dimensions, for the model file: left_velocity_x ... right_in_tower.
+  std::vector<std::string> dimension_names() const;
+};
+
+// The paper's: right hand cube_vendor, bolt_box, tower; left hand bolt_box, tower.
+FeatureDefinition default_feature_definition();
+
+}  // namespace handgrid::recognition

@@ -1,0 +1,99 @@
+#include "algorithms/recognition/hand_features.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace handgrid::recognition {
+
+HandFeatureStream::HandFeatureStream(const FeatureDefinition& definition, HandSide hand,
+                                     std::vector<ZoneBox> zones)
+    : dimension_(definition.hand_dimension(hand)),
+      zone_dwell_(definition.zone_dwell),
+      dwell_cap_frames_(definition.zone_dwell_cap_s * definition.fps),
+      fps_(definition.fps),
+      zones_(std::move(zones)),
+      frames_in_zone_(zones_.size(), 0.0),
+      bridge_(definition.max_bridged_gap),
+      velocity_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)),
+      acceleration_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)),
+      jerk_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)) {
+  if (zones_.size() != definition.zones(hand).size()) {
+    throw std::invalid_argument("HandFeatureStream: one zone box per feature zone expected");
+  }
+}
+
+void HandFeatureStream::drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen::VectorXd>& out,
+                              bool finishing) {
+  std::vector<cv::Vec3d> v, a, j;
+  for (const cv::Vec3d& p : bridged) {
+    positions_.push_back(p);
+    for (std::size_t z = 0; z < zones_.size(); ++z) {
+      frames_in_zone_[z] =
+          zones_[z].contains(p) ? std::min(frames_in_zone_[z] + 1.0, dwell_cap_frames_) : 0.0;
+    }
+    dwell_frames_.push_back(frames_in_zone_);
+    velocity_.push(p, v);
+  }
+  if (finishing) velocity_.finish(v);
+  for (const cv::Vec3d& x : v) {
+    velocities_.push_back(x);
+    acceleration_.push(x, a);
+  }
+  if (finishing) acceleration_.finish(a);
+  for (const cv::Vec3d& x : a) {
+    accelerations_.push_back(x);
+    jerk_.push(x, j);
+  }
+  if (finishing) jerk_.finish(j);
+  for (const cv::Vec3d& x : j) {
+    Eigen::VectorXd f(dimension_);
+    for (int i = 0; i < 3; ++i) {
+      f[i] = velocities_.front()[i];
+      f[3 + i] = accelerations_.front()[i];
+      f[6 + i] = x[i];
+    }
+    for (std::size_t z = 0; z < zones_.size(); ++z) {
+      f[9 + static_cast<int>(z)] = zones_[z].contains(positions_.front()) ? 1.0 : 0.0;
+      if (zone_dwell_) {
+        f[9 + static_cast<int>(zones_.size() + z)] = dwell_frames_.front()[z] / fps_;
+      }
+    }
+    out.push_back(std::move(f));
+    positions_.pop_front();
+    dwell_frames_.pop_front();
+    velocities_.pop_front();
+    accelerations_.pop_front();
+  }
+}
+
+void HandFeatureStream::push(const std::optional<cv::Vec3d>& position_m,
+                             std::vector<Eigen::VectorXd>& out) {
+  std::vector<cv::Vec3d> bridged;
+  bridge_.push(position_m, bridged);
+  drain(bridged, out, false);
+}
+
+void HandFeatureStream::finish(std::vector<Eigen::VectorXd>& out) {
+  std::vector<cv::Vec3d> bridged;
+  bridge_.finish(bridged);
+  drain(bridged, out, true);
+}
+
+std::vector<ZoneBox> zones_named(const std::vector<std::string>& names,
+                                 const std::vector<ZoneBox>& workspace_zones) {
+  std::vector<ZoneBox> picked;
+  for (const std::string& name : names) {
+    bool found = false;
+    for (const ZoneBox& z : workspace_zones) {
+      if (z.name == name) {
+        picked.push_back(z);
+        found = true;
+        break;
+      }
+    }
+    if (!found) throw std::invalid_argument("no zone named '" + name + "' in the zone list");
+  }
+  return picked;
+}
+
+}  // namespace handgrid::recognition

@@ -1,0 +1,52 @@
+// One hand's block of the feature vector (feature_definition.hpp) as a stream: positions in,
+// features out lookahead_frames() later.
+#pragma once
+
+#include "algorithms/recognition/centred_filter.hpp"
+#include "algorithms/recognition/feature_definition.hpp"
+#include "algorithms/recognition/gap_bridge.hpp"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+namespace handgrid::recognition {
+
+class HandFeatureStream {
+ public:
+  // zones[i] is the box of definition.zones(hand)[i] in the run-time workspace.
+  HandFeatureStream(const FeatureDefinition& definition, HandSide hand, std::vector<ZoneBox> zones);
+
+  // position_m is empty for a frame where the tracker has no hand. Completed feature vectors
+  // (hand_dimension(hand) rows) are appended to out, in frame order.
+  void push(const std::optional<cv::Vec3d>& position_m, std::vector<Eigen::VectorXd>& out);
+  void finish(std::vector<Eigen::VectorXd>& out);
+
+ private:
+  void drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen::VectorXd>& out, bool finishing);
+
+  int dimension_;
+  bool zone_dwell_;
+  double dwell_cap_frames_;
+  double fps_;
+  std::vector<ZoneBox> zones_;
+  std::vector<double> frames_in_zone_;  // of the newest bridged position
+  GapBridge bridge_;
+  CentredFilter velocity_;
+  CentredFilter acceleration_;
+  CentredFilter jerk_;
+  // Per frame not yet complete: bridged position, then velocity and acceleration when known.
+  std::deque<cv::Vec3d> positions_;
+  std::deque<std::vector<double>> dwell_frames_;
+  std::deque<cv::Vec3d> velocities_;
+  std::deque<cv::Vec3d> accelerations_;
+};
+
+// Picks the boxes named by `names`; throws std::invalid_argument naming a missing one.
+std::vector<ZoneBox> zones_named(const std::vector<std::string>& names,
+                                 const std::vector<ZoneBox>& workspace_zones);
+
+}  // namespace handgrid::recognition

@@ -1,0 +1,55 @@
+#include "algorithms/recognition/left_right_hmm.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace handgrid::recognition {
+
+namespace {
+constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+double safe_log(double p) { return p > 0 ? std::log(p) : kMinusInf; }
+}  // namespace
+
+double log_sum_exp(double a, double b) {
+  if (a == kMinusInf) return b;
+  if (b == kMinusInf) return a;
+  return a > b ? a + std::log1p(std::exp(b - a)) : b + std::log1p(std::exp(a - b));
+}
+
+double LeftRightHmm::log_exit(int i) const {
+  const int n = size();
+  if (i == n - 1) return safe_log(states[i].next);
+  if (i == n - 2) return safe_log(states[i].skip);
+  return kMinusInf;
+}
+
+double LeftRightHmm::log_emission(int i, const Eigen::VectorXd& x) const {
+  const GaussianState& s = states[i];
+  const double quadratic = ((x - s.mean).array().square() / s.variance.array()).sum();
+  const double log_det = s.variance.array().log().sum();
+  return -0.5 *
+         (quadratic + log_det + static_cast<double>(x.size()) * std::log(2.0 * std::numbers::pi));
+}
+
+double LeftRightHmm::log_likelihood(const Eigen::MatrixXd& observations) const {
+  const int n = size();
+  const Eigen::Index frames = observations.cols();
+  if (frames == 0 || n == 0) return kMinusInf;
+  std::vector<double> alpha(n, kMinusInf), next_alpha(n);
+  alpha[0] = log_emission(0, observations.col(0));
+  for (Eigen::Index t = 1; t < frames; ++t) {
+    for (int j = 0; j < n; ++j) {
+      double a = alpha[j] + safe_log(states[j].stay);
+      if (j >= 1) a = log_sum_exp(a, alpha[j - 1] + safe_log(states[j - 1].next));
+      if (j >= 2) a = log_sum_exp(a, alpha[j - 2] + safe_log(states[j - 2].skip));
+      next_alpha[j] = a == kMinusInf ? kMinusInf : a + log_emission(j, observations.col(t));
+    }
+    alpha.swap(next_alpha);
+  }
+  double total = kMinusInf;
+  for (int i = 0; i < n; ++i) total = log_sum_exp(total, alpha[i] + log_exit(i));
+  return total;
+}
+
+}  // namespace handgrid::recognition

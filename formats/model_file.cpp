@@ -1,0 +1,282 @@
+#include "formats/model_file.hpp"
+
+#include "formats/format_error.hpp"
+#include "formats/grammar_file.hpp"
+#include "formats/yaml_fields.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+namespace handgrid::formats {
+
+namespace {
+
+using recognition::CompositeHmm;
+using recognition::HandSide;
+
+constexpr std::string_view kModelExpected =
+    "format: handgrid-model/1 with grammar:, features:, normalisation: and hands: {left, right}";
+constexpr std::string_view kHandExpected = "{initial: ..., transitions: ..., actions: [...]}";
+constexpr std::string_view kFeaturesExpected =
+    "{fps, smoothing_half_width, max_bridged_gap, left_zones, right_zones}";
+constexpr std::string_view kStateExpected = "{stay, next, skip, mean: [...], variance: [...]}";
+
+void emit_vector(YAML::Emitter& out, const Eigen::VectorXd& v) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << v[i];
+  out << YAML::EndSeq;
+}
+
+void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
+  const auto& f = m.features;
+  out << YAML::Key << "features" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "fps" << YAML::Value << f.fps;
+  out << YAML::Key << "smoothing_half_width" << YAML::Value << f.smoothing_half_width;
+  out << YAML::Key << "max_bridged_gap" << YAML::Value << f.max_bridged_gap;
+  out << YAML::Key << "left_zones" << YAML::Value << YAML::Flow << f.left_zones;
+  out << YAML::Key << "right_zones" << YAML::Value << YAML::Flow << f.right_zones;
+  out << YAML::Key << "zone_dwell" << YAML::Value << f.zone_dwell;
+  out << YAML::Key << "zone_dwell_cap_s" << YAML::Value << f.zone_dwell_cap_s;
+  out << YAML::Key << "dimensions" << YAML::Value << YAML::Flow << f.dimension_names();
+  out << YAML::EndMap;
+  out << YAML::Key << "normalisation" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mean" << YAML::Value;
+  emit_vector(out, m.normalisation.mean);
+  out << YAML::Key << "scale" << YAML::Value;
+  emit_vector(out, m.normalisation.scale);
+  out << YAML::EndMap;
+}
+
+void emit_hand(YAML::Emitter& out, const CompositeHmm& hmm) {
+  out << YAML::BeginMap;
+  const auto& actions = hmm.actions;
+  out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    out << YAML::Key << std::string(action_name(actions[a].action)) << YAML::Value
+        << hmm.initial[static_cast<Eigen::Index>(a)];
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "transitions" << YAML::Value << YAML::BeginMap;
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    out << YAML::Key << std::string(action_name(actions[a].action)) << YAML::Value << YAML::Flow
+        << YAML::BeginMap;
+    for (std::size_t b = 0; b < actions.size(); ++b) {
+      const double p =
+          hmm.action_transition(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+      if (p > 0)
+        out << YAML::Key << std::string(action_name(actions[b].action)) << YAML::Value << p;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "actions" << YAML::Value << YAML::BeginSeq;
+  for (const auto& a : actions) {
+    out << YAML::BeginMap << YAML::Key << "action" << YAML::Value
+        << std::string(action_name(a.action)) << YAML::Key << "states" << YAML::Value
+        << YAML::BeginSeq;
+    for (const auto& s : a.hmm.states) {
+      out << YAML::BeginMap;
+      out << YAML::Key << "stay" << YAML::Value << s.stay;
+      out << YAML::Key << "next" << YAML::Value << s.next;
+      out << YAML::Key << "skip" << YAML::Value << s.skip;
+      out << YAML::Key << "mean" << YAML::Value;
+      emit_vector(out, s.mean);
+      out << YAML::Key << "variance" << YAML::Value;
+      emit_vector(out, s.variance);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+double number(const YamlMap& map, const std::string& key, std::string_view what) {
+  return yaml_finite_number(map.required(key, what), key, map.file(), what);
+}
+
+Eigen::VectorXd vector_of(const YamlMap& map, const std::string& key, int size) {
+  const YAML::Node list = map.required(key, "a list of numbers");
+  if (!list.IsSequence() || static_cast<int>(list.size()) != size) {
+    map.fail(list, key + " is not a list of " + std::to_string(size) + " numbers");
+  }
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i) {
+    v[i] = yaml_finite_number(list[static_cast<std::size_t>(i)], key, map.file(), "a number");
+  }
+  return v;
+}
+
+void check_probability(const YamlMap& map, const YAML::Node& node, double p,
+                       const std::string& what) {
+  if (p < 0 || p > 1) map.fail(node, what + " is not a probability (expected 0 <= p <= 1)");
+}
+
+std::vector<std::string> zone_names(const YamlMap& features, const std::string& key) {
+  const YAML::Node zones = features.required(key, "a list of zone names");
+  if (!zones.IsSequence()) features.fail(zones, key + " is not a list of zone names");
+  std::vector<std::string> names;
+  for (const YAML::Node& z : zones) {
+    names.push_back(yaml_scalar(z, "zone name", features.file(), "a zone name"));
+  }
+  return names;
+}
+
+void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
+  const YamlMap features(root.required("features", "the feature definition"), root.file(),
+                         "features", kFeaturesExpected);
+  m.features.fps = number(features, "fps", "frames per second");
+  m.features.smoothing_half_width = features.positive_integer("smoothing_half_width", "frames");
+  m.features.max_bridged_gap = features.positive_integer("max_bridged_gap", "frames");
+  m.features.left_zones = zone_names(features, "left_zones");
+  m.features.right_zones = zone_names(features, "right_zones");
+  // Optional: models written before the dwell features existed have none.
+  if (features.has("zone_dwell")) {
+    const YAML::Node flag = features.required("zone_dwell", "true or false");
+    const std::string text = yaml_scalar(flag, "zone_dwell", root.file(), "true or false");
+    if (text != "true" && text != "false") features.fail(flag, "zone_dwell is not true or false");
+    m.features.zone_dwell = text == "true";
+  }
+  if (features.has("zone_dwell_cap_s")) {
+    m.features.zone_dwell_cap_s = number(features, "zone_dwell_cap_s", "seconds");
+  }
+  const int d = m.features.dimension();
+  const YamlMap norm(root.required("normalisation", "{mean, scale}"), root.file(), "normalisation",
+                     "{mean, scale}");
+  m.normalisation.mean = vector_of(norm, "mean", d);
+  m.normalisation.scale = vector_of(norm, "scale", d);
+  if ((m.normalisation.scale.array() <= 0).any()) {
+    norm.fail(norm.required("scale", "positive numbers"), "scale has a value <= 0");
+  }
+}
+
+CompositeHmm parse_hand(const YamlMap& hand, const recognition::HandGrammar& grammar,
+                        const std::string& side, int d) {
+  CompositeHmm m;
+  const YAML::Node actions = hand.required("actions", "a list of action HMMs");
+  if (!actions.IsSequence() || actions.size() != grammar.actions.size()) {
+    hand.fail(actions, side + " actions must list one HMM per grammar action, in its order");
+  }
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    const YamlMap entry(actions[a], hand.file(), "action", "{action, states: [...]}");
+    const std::string name = entry.text("action", "an action name");
+    if (name != action_name(grammar.actions[a])) {
+      entry.fail(entry.required("action", "an action name"),
+                 "action '" + name + "' where the grammar has '" +
+                     std::string(action_name(grammar.actions[a])) + "'");
+    }
+    recognition::ActionHmm ah;
+    ah.action = grammar.actions[a];
+    const YAML::Node states = entry.required("states", "a list of states");
+    if (!states.IsSequence() || states.size() == 0) entry.fail(states, "states is empty");
+    for (const YAML::Node& sn : states) {
+      const YamlMap sm(sn, hand.file(), "state", kStateExpected);
+      recognition::GaussianState s;
+      s.stay = number(sm, "stay", "a probability");
+      s.next = number(sm, "next", "a probability");
+      s.skip = number(sm, "skip", "a probability");
+      for (const auto& [p, key] : {std::pair{s.stay, "stay"}, {s.next, "next"}, {s.skip, "skip"}}) {
+        check_probability(sm, sn, p, key);
+      }
+      if (std::abs(s.stay + s.next + s.skip - 1.0) > 1e-6) {
+        sm.fail(sn, "stay + next + skip is not 1");
+      }
+      s.mean = vector_of(sm, "mean", d);
+      s.variance = vector_of(sm, "variance", d);
+      if ((s.variance.array() <= 0).any()) sm.fail(sn, "variance has a value <= 0");
+      ah.hmm.states.push_back(std::move(s));
+    }
+    m.actions.push_back(std::move(ah));
+  }
+
+  const int n = static_cast<int>(grammar.actions.size());
+  auto action_index = [&](const YamlMap& map, const YAML::Node& key_node) {
+    const std::string name = yaml_scalar(key_node, "action", map.file(), "an action name");
+    const auto action = parse_action(name);
+    const int i = action ? grammar.index_of(*action) : -1;
+    if (i < 0) map.fail(key_node, "'" + name + "' is not an action of the " + side + " hand");
+    return i;
+  };
+  m.initial = Eigen::VectorXd::Zero(n);
+  const YAML::Node initial = hand.required("initial", "{action: probability}");
+  if (!initial.IsMap()) hand.fail(initial, "initial is not a mapping of action to probability");
+  for (const auto& kv : initial) {
+    m.initial[action_index(hand, kv.first)] =
+        yaml_finite_number(kv.second, "initial", hand.file(), "a probability");
+  }
+  m.action_transition = Eigen::MatrixXd::Zero(n, n);
+  const YAML::Node transitions = hand.required("transitions", "{from: {to: probability}}");
+  if (!transitions.IsMap()) hand.fail(transitions, "transitions is not a mapping");
+  for (const auto& row : transitions) {
+    const int from = action_index(hand, row.first);
+    if (!row.second.IsMap()) hand.fail(row.second, "a transitions row is not a mapping");
+    for (const auto& kv : row.second) {
+      const int to = action_index(hand, kv.first);
+      if (!grammar.allows(grammar.actions[from], grammar.actions[to])) {
+        hand.fail(kv.first, "the grammar does not allow " +
+                                std::string(action_name(grammar.actions[from])) + " -> " +
+                                std::string(action_name(grammar.actions[to])));
+      }
+      m.action_transition(from, to) =
+          yaml_finite_number(kv.second, "transition", hand.file(), "a probability");
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+void write_model(const std::filesystem::path& file, const recognition::RecognitionModel& model) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(10);
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << "handgrid-model/1";
+  out << YAML::Key << "grammar" << YAML::Value;
+  emit_grammar_hands(out, model.grammar);
+  emit_features(out, model);
+  out << YAML::Key << "hands" << YAML::Value << YAML::BeginMap;
+  for (const auto side : recognition::kBothHands) {
+    out << YAML::Key << std::string(recognition::hand_side_name(side)) << YAML::Value;
+    emit_hand(out, model.hmm(side));
+  }
+  out << YAML::EndMap << YAML::EndMap;
+  // yaml-cpp writes non-finite doubles as .nan/.inf, which read_model would then refuse.
+  const std::string text = out.c_str();
+  if (text.find(".nan") != std::string::npos || text.find(".inf") != std::string::npos) {
+    throw FormatError(file, 0, "the model holds a number that is not finite (training diverged)");
+  }
+  std::ofstream f(file);
+  f << "# handgrid recognition model (docs/recognition.md): the grammar, the feature definition\n"
+       "# and its standardisation (x - mean) / scale, then per hand the composite HMM's initial\n"
+       "# and action transition probabilities and each action's left-to-right HMM: per state the\n"
+       "# probabilities to stay, move to the next state and skip one (past the last state\n"
+       "# leaves the action), and the diagonal Gaussian over the normalised features.\n"
+    << text << "\n";
+  if (!f) throw FormatError(file, 0, "cannot write the model file");
+}
+
+recognition::RecognitionModel read_model(const std::filesystem::path& file) {
+  const YamlMap root = YamlMap::load(file, kModelExpected);
+  const std::string format = root.text("format", "handgrid-model/1");
+  if (format != "handgrid-model/1") {
+    root.fail(root.required("format", "handgrid-model/1"),
+              "format is '" + format + "' (expected handgrid-model/1)");
+  }
+  recognition::RecognitionModel model;
+  model.grammar = parse_grammar_hands(
+      YamlMap(root.required("grammar", "the grammar's hands"), file, "grammar", kModelExpected));
+  parse_features(root, model);
+  const YamlMap hands(root.required("hands", kModelExpected), file, "hands", kModelExpected);
+  for (const auto side : recognition::kBothHands) {
+    const std::string name(recognition::hand_side_name(side));
+    const YamlMap hand(hands.required(name, kHandExpected), file, name + " hand", kHandExpected);
+    model.hmm(side) = parse_hand(hand, recognition::hand_grammar(model.grammar, side), name,
+                                 model.features.dimension());
+  }
+  return model;
+}
+
+}  // namespace handgrid::formats

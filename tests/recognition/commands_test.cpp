@@ -1,0 +1,135 @@
+// train, evaluate and decode as an integrator runs them, on a tiny simulated dataset: every
+// command has --help, a model is written and read back, decode writes one row per input row,
+// evaluate writes its report and plot, and bad input is refused with a message.
+#include "formats/actions_file.hpp"
+#include "formats/model_file.hpp"
+#include "formats/trajectory_dataset.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kBin = fs::path(HANDGRID_BUILD_DIR) / "bin";
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+ToolRun run(const std::string& command) {
+  ToolRun r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string tool() { return (kBin / "handgrid").string(); }
+
+// Each test case runs in its own process, perhaps beside another: a folder per process.
+fs::path scratch() {
+  static const fs::path dir = [] {
+    const fs::path d =
+        fs::path(::testing::TempDir()) / ("recognition_commands_" + std::to_string(getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+class RecognitionCommands : public ::testing::Test {
+ protected:
+  // Made once per process: three subjects, one tower each.
+  static fs::path dataset() {
+    static const fs::path dir = [] {
+      const fs::path d = scratch() / "dataset";
+      fs::remove_all(d);
+      const ToolRun r = run(tool() + " simulate-trajectories --out " + d.string() +
+                            " --subjects 3 --towers 1 --seed 5");
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      return d;
+    }();
+    return dir;
+  }
+  static fs::path model() {
+    static const fs::path file = [] {
+      const fs::path f = scratch() / "model.yaml";
+      const ToolRun r =
+          run(tool() + " train " + dataset().string() + " --out " + f.string() + " --grammar " +
+              HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml");
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      return f;
+    }();
+    return file;
+  }
+};
+
+TEST_F(RecognitionCommands, EveryCommandHasHelp) {
+  for (const char* command : {"train", "evaluate", "decode"}) {
+    const ToolRun r = run(tool() + " " + command + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.output.find("--"), std::string::npos) << command;
+  }
+}
+
+TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
+  const auto m = handgrid::formats::read_model(model());
+  EXPECT_EQ(m.right.actions.size(), 8u);
+  EXPECT_EQ(m.left.actions.size(), 5u);
+  EXPECT_EQ(m.right.actions.front().hmm.size(), 6);
+}
+
+TEST_F(RecognitionCommands, DecodeWritesOneRowPerInputRow) {
+  const auto ds = handgrid::formats::TrajectoryDataset::open(dataset());
+  const fs::path input = ds.files().front();
+  const fs::path out = scratch() / "actions.csv";
+  for (const char* mode : {"", " --online"}) {
+    const ToolRun r = run(tool() + " decode --model " + model().string() + " --zones " +
+                          (dataset() / "dataset.yaml").string() + " --input " + input.string() +
+                          " --out " + out.string() + mode);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto rows = handgrid::formats::read_actions(out);
+    EXPECT_EQ(rows.size(), ds.read(input).samples.size()) << mode;
+  }
+}
+
+TEST_F(RecognitionCommands, EvaluateWritesReportAndPlot) {
+  const fs::path report = scratch() / "report.json";
+  fs::remove(report);
+  fs::remove(fs::path(report).replace_extension(".png"));
+  const ToolRun r =
+      run(tool() + " evaluate " + dataset().string() + " --folds 3 --out " + report.string() +
+          " --grammar " + HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("right hand: general-movement accuracy"), std::string::npos);
+  std::ifstream in(report);
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"confusion\""), std::string::npos);
+  EXPECT_NE(json.find("\"general_movement_accuracy\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(report).replace_extension(".png")));
+}
+
+TEST_F(RecognitionCommands, DecodeRefusesAMissingZone) {
+  const fs::path zones = scratch() / "zones.yaml";
+  std::ofstream(zones) << "zones:\n  - {name: tower, min: [0, 0, 0], max: [1, 1, 1]}\n";
+  const auto ds = handgrid::formats::TrajectoryDataset::open(dataset());
+  const ToolRun r = run(tool() + " decode --model " + model().string() + " --zones " +
+                        zones.string() + " --input " + ds.files().front().string() + " --out " +
+                        (scratch() / "unused.csv").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bolt_box"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,191 @@
+// Kinematic features and zone activations on trajectories whose derivatives are known exactly.
+#include "algorithms/recognition/centred_filter.hpp"
+#include "algorithms/recognition/feature_normalisation.hpp"
+#include "algorithms/recognition/gap_bridge.hpp"
+#include "algorithms/recognition/resampling.hpp"
+#include "algorithms/recognition/workflow_features.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace handgrid::recognition;
+
+const std::vector<ZoneBox> kZones = {
+    {"cube_vendor", {1.0, 0.0, 0.0}, {1.4, 0.4, 0.2}},
+    {"bolt_box", {0.3, 0.0, 0.0}, {0.5, 0.2, 0.2}},
+    {"tower", {0.7, 0.0, 0.0}, {0.9, 0.3, 0.3}},
+};
+
+std::vector<std::optional<cv::Vec3d>> line(int frames, const cv::Vec3d& start_m,
+                                           const cv::Vec3d& velocity_m_s, double fps) {
+  std::vector<std::optional<cv::Vec3d>> p;
+  for (int t = 0; t < frames; ++t) p.emplace_back(start_m + velocity_m_s * (t / fps));
+  return p;
+}
+
+TEST(SmoothedDerivative, WeightsOfHalfWidthOne) {
+  // Binomial (1 2 1)/4 convolved with (-1 0 1) * fps/2 at 60 Hz: (-1 -2 0 2 1) * 7.5.
+  const auto w = smoothed_derivative_weights(1, 60.0);
+  ASSERT_EQ(w.size(), 5u);
+  const double expected[] = {-7.5, -15.0, 0.0, 15.0, 7.5};
+  for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(w[static_cast<std::size_t>(i)], expected[i]);
+}
+
+TEST(CentredFilter, ClampsAtBothEnds) {
+  CentredFilter f({1.0, 1.0, 1.0});
+  std::vector<cv::Vec3d> out;
+  for (const double x : {1.0, 2.0, 4.0}) f.push({x, 0, 0}, out);
+  ASSERT_EQ(out.size(), 2u);  // output 2 waits for its right neighbour
+  f.finish(out);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_DOUBLE_EQ(out[0][0], 1 + 1 + 2);
+  EXPECT_DOUBLE_EQ(out[1][0], 1 + 2 + 4);
+  EXPECT_DOUBLE_EQ(out[2][0], 2 + 4 + 4);
+}
+
+TEST(GapBridge, InterpolatesAShortGapAndHoldsThenRampsALongOne) {
+  GapBridge bridge(2);
+  std::vector<cv::Vec3d> out;
+  const std::vector<std::optional<cv::Vec3d>> in = {
+      cv::Vec3d(0, 0, 0), std::nullopt, std::nullopt, cv::Vec3d(3, 0, 0),
+      std::nullopt,       std::nullopt, std::nullopt, cv::Vec3d(9, 0, 0)};
+  for (const auto& p : in) bridge.push(p, out);
+  bridge.finish(out);
+  const double expected[] = {0, 1, 2, 3, 3, 5, 7, 9};
+  ASSERT_EQ(out.size(), 8u);
+  for (int i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ(out[static_cast<std::size_t>(i)][0], expected[i]);
+}
+
+TEST(WorkflowFeatures, ConstantVelocityHasNoAccelerationOrJerk) {
+  const FeatureDefinition d = default_feature_definition();
+  const cv::Vec3d v_m_s(0.3, -0.2, 0.1);
+  const auto left = line(120, {0.6, 0.1, 0.1}, v_m_s, 60.0);
+  const auto right = line(120, {1.1, 0.1, 0.1}, -v_m_s, 60.0);
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  ASSERT_EQ(f.rows(), 23);
+  ASSERT_EQ(f.cols(), 120);
+  // Away from the clamped ends the smoothed differences are exact for a line.
+  for (int t = 20; t < 100; ++t) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(f(i, t), v_m_s[i], 1e-9);        // left velocity
+      EXPECT_NEAR(f(3 + i, t), 0.0, 1e-6);         // left acceleration
+      EXPECT_NEAR(f(6 + i, t), 0.0, 1e-4);         // left jerk
+      EXPECT_NEAR(f(11 + i, t), -v_m_s[i], 1e-9);  // right velocity
+    }
+  }
+}
+
+TEST(WorkflowFeatures, ConstantAccelerationIsExact) {
+  FeatureDefinition d = default_feature_definition();
+  const double a_m_s2 = 2.0;
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 120; ++t) {
+    const double s = t / 60.0;
+    left.emplace_back(cv::Vec3d(0.5 * a_m_s2 * s * s, 0, 0));
+    right.emplace_back(cv::Vec3d(1.2, 0.1, 0.1));
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  for (int t = 20; t < 100; ++t) {
+    EXPECT_NEAR(f(0, t), a_m_s2 * t / 60.0, 1e-9);  // central differences are exact on parabolas
+    EXPECT_NEAR(f(3, t), a_m_s2, 1e-6);
+    EXPECT_NEAR(f(6, t), 0.0, 1e-3);
+  }
+}
+
+TEST(WorkflowFeatures, AMissingFrameChangesNothingOnALine) {
+  const FeatureDefinition d = default_feature_definition();
+  const auto full = line(90, {0.6, 0.1, 0.1}, {0.2, 0.1, 0.0}, 60.0);
+  auto gappy = full;
+  gappy[45].reset();
+  const auto still = line(90, {1.2, 0.1, 0.1}, {0, 0, 0}, 60.0);
+  const Eigen::MatrixXd a = workflow_features(d, kZones, full, still);
+  const Eigen::MatrixXd b = workflow_features(d, kZones, gappy, still);
+  EXPECT_NEAR((a - b).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+}
+
+TEST(WorkflowFeatures, ZoneActivationPerHand) {
+  const FeatureDefinition d = default_feature_definition();
+  // Left in the bolt box, right in the tower: left zones (bolt_box, tower) then right zones
+  // (cube_vendor, bolt_box, tower) after each hand's nine kinematic rows.
+  const auto left = line(30, {0.4, 0.1, 0.1}, {0, 0, 0}, 60.0);
+  const auto right = line(30, {0.8, 0.1, 0.1}, {0, 0, 0}, 60.0);
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  EXPECT_EQ(f(9, 10), 1.0);
+  EXPECT_EQ(f(10, 10), 0.0);
+  EXPECT_EQ(f(20, 10), 0.0);
+  EXPECT_EQ(f(21, 10), 0.0);
+  EXPECT_EQ(f(22, 10), 1.0);
+}
+
+TEST(WorkflowFeatures, ZoneDwellCountsSecondsSinceEntering) {
+  FeatureDefinition d = default_feature_definition();
+  d.zone_dwell = true;
+  d.zone_dwell_cap_s = 0.25;  // 15 frames
+  ASSERT_EQ(d.dimension(), 28);
+  // The right hand enters the tower at frame 10 and stays.
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 40; ++t) {
+    left.emplace_back(cv::Vec3d(0.6, -0.05, 0.1));
+    right.emplace_back(t < 10 ? cv::Vec3d(1.2, -0.05, 0.1) : cv::Vec3d(0.8, 0.1, 0.1));
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  // Right block from row 13: nine kinematic rows, three activations, then three dwell rows.
+  const int right_tower_dwell = 13 + 9 + 3 + 2;
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 9), 0.0);
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 10), 1.0 / 60.0);
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 14), 5.0 / 60.0);
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 39), 0.25);  // capped
+  EXPECT_DOUBLE_EQ(f(13 + 9 + 3, 20), 0.0);          // never in the cube vendor
+}
+
+TEST(WorkflowFeatureStream, EmitsEachFrameLookaheadFramesLater) {
+  const FeatureDefinition d = default_feature_definition();
+  ASSERT_EQ(d.lookahead_frames(), 2 + 3 * 3);
+  WorkflowFeatureStream stream(d, kZones);
+  std::vector<Eigen::VectorXd> out;
+  for (int t = 0; t < 30; ++t) {
+    stream.push(cv::Vec3d(0.6, 0.1, 0.1), cv::Vec3d(1.1, 0.1, 0.1), out);
+    EXPECT_EQ(static_cast<int>(out.size()), std::max(0, t + 1 - d.lookahead_frames()));
+  }
+  stream.finish(out);
+  EXPECT_EQ(out.size(), 30u);
+}
+
+TEST(WorkflowFeatureStream, MissingZoneIsNamed) {
+  const FeatureDefinition d = default_feature_definition();
+  const std::vector<ZoneBox> no_tower(kZones.begin(), kZones.begin() + 2);
+  try {
+    WorkflowFeatureStream stream(d, no_tower);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'tower'"), std::string::npos);
+  }
+}
+
+TEST(FeatureNormalisation, StandardisesEachDimension) {
+  Eigen::MatrixXd x(2, 4);
+  x << 1, 2, 3, 4,  //
+      5, 5, 5, 5;
+  const auto n = FeatureNormalisation::fit({x});
+  EXPECT_DOUBLE_EQ(n.mean[0], 2.5);
+  EXPECT_DOUBLE_EQ(n.scale[0], std::sqrt(1.25));
+  EXPECT_DOUBLE_EQ(n.scale[1], 1.0);  // constant: unit scale
+  EXPECT_NEAR(n.apply(x)(0, 3), 1.5 / std::sqrt(1.25), 1e-12);
+}
+
+TEST(Resampling, ThirtyHertzToSixty) {
+  const std::vector<std::int64_t> t_us = {0, 33333, 66667};
+  const std::vector<std::optional<cv::Vec3d>> p = {cv::Vec3d(0, 0, 0), cv::Vec3d(1, 0, 0),
+                                                   std::nullopt};
+  const ResampledTrack r = resample(t_us, p, 60.0);
+  ASSERT_EQ(r.positions_m.size(), 5u);  // 0, 16.7, 33.3, 50, 66.7 ms
+  EXPECT_NEAR((*r.positions_m[1])[0], 0.5, 1e-3);
+  EXPECT_NEAR((*r.positions_m[2])[0], 1.0, 1e-3);
+  EXPECT_FALSE(r.positions_m[3].has_value());  // next to the missing row
+  EXPECT_EQ(r.frame_of_input, (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_FALSE(is_at_rate(t_us, 60.0));
+  EXPECT_TRUE(is_at_rate({0, 16667, 33333, 50000}, 60.0));
+}
+
+}  // namespace

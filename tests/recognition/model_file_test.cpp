@@ -1,0 +1,125 @@
+// Model and grammar files: a hand-written file read back field by field, a written model read
+// back unchanged, and the errors a broken file gets.
+#include "formats/model_file.hpp"
+#include "formats/format_error.hpp"
+#include "formats/grammar_file.hpp"
+#include "tests/recognition/recognition_test_models.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+using namespace handgrid;
+using namespace handgrid::recognition;
+
+std::filesystem::path write_text(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// One state per action, two zone names per hand.
+std::string small_model_text(const std::string& left_transitions) {
+  std::string dims = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
+  std::string ones = "[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";
+  std::string state =
+      "{stay: 0.75, next: 0.25, skip: 0, mean: " + dims + ", variance: " + ones + "}";
+  auto actions = [&](const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += "      - {action: " + n + ", states: [" + state + "]}\n";
+    return s;
+  };
+  return "format: handgrid-model/1\n"
+         "grammar:\n"
+         "  left: {actions: [idle, assemble], ordered: []}\n"
+         "  right: {actions: [idle, reach_cube, grasp_cube, retract_cube],\n"
+         "          ordered: [[reach_cube, grasp_cube, retract_cube]]}\n"
+         "features: {fps: 60, smoothing_half_width: 2, max_bridged_gap: 2,\n"
+         "           left_zones: [bolt_box, tower], right_zones: [cube_vendor, tower]}\n"
+         "normalisation: {mean: " +
+         dims + ", scale: " + ones +
+         "}\n"
+         "hands:\n"
+         "  left:\n"
+         "    initial: {idle: 1}\n"
+         "    transitions: " +
+         left_transitions +
+         "\n"
+         "    actions:\n" +
+         actions({"idle", "assemble"}) +
+         "  right:\n"
+         "    initial: {idle: 0.5, reach_cube: 0.5}\n"
+         "    transitions: {idle: {reach_cube: 1}, reach_cube: {grasp_cube: 1},\n"
+         "                  grasp_cube: {retract_cube: 1}, retract_cube: {idle: 1}}\n"
+         "    actions:\n" +
+         actions({"idle", "reach_cube", "grasp_cube", "retract_cube"});
+}
+
+TEST(ModelFile, ReadsAHandWrittenModel) {
+  const auto file = write_text("small.model.yaml",
+                               small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}"));
+  const RecognitionModel m = formats::read_model(file);
+  EXPECT_EQ(m.features.dimension(), 22);
+  EXPECT_EQ(m.features.right_zones, (std::vector<std::string>{"cube_vendor", "tower"}));
+  ASSERT_EQ(m.right.actions.size(), 4u);
+  EXPECT_EQ(m.right.actions[2].action, Action::grasp_cube);
+  EXPECT_DOUBLE_EQ(m.right.actions[2].hmm.states[0].stay, 0.75);
+  EXPECT_DOUBLE_EQ(m.right.action_transition(2, 3), 1.0);
+  EXPECT_DOUBLE_EQ(m.right.action_transition(2, 0), 0.0);
+  EXPECT_DOUBLE_EQ(m.right.initial[1], 0.5);
+  EXPECT_TRUE(m.grammar.right.allows(Action::grasp_cube, Action::retract_cube));
+  EXPECT_FALSE(m.grammar.right.allows(Action::idle, Action::grasp_cube));
+}
+
+TEST(ModelFile, RejectsATransitionTheGrammarForbids) {
+  const auto file = write_text("bad.model.yaml", small_model_text("{idle: {idle: 1}}"));
+  try {
+    formats::read_model(file);
+    FAIL() << "expected a FormatError";
+  } catch (const formats::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not allow idle -> idle"), std::string::npos)
+        << e.what();
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+TEST(ModelFile, WrittenModelReadsBackUnchanged) {
+  const auto in = formats::read_model(write_text(
+      "round.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  const auto path = std::filesystem::path(::testing::TempDir()) / "round-trip.model.yaml";
+  formats::write_model(path, in);
+  const auto out = formats::read_model(path);
+  EXPECT_EQ(out.features.left_zones, in.features.left_zones);
+  EXPECT_EQ(out.right.actions.size(), in.right.actions.size());
+  EXPECT_DOUBLE_EQ(out.right.actions[3].hmm.states[0].next, 0.25);
+  EXPECT_DOUBLE_EQ(out.left.action_transition(1, 0), 1.0);
+}
+
+TEST(GrammarFile, TheShippedGrammarIsThePapers) {
+  const Grammar g = formats::read_grammar(std::filesystem::path(HANDGRID_SOURCE_DIR) /
+                                          "models/tower-task.grammar.yaml");
+  const Grammar expected = test_models::tower_grammar();
+  EXPECT_EQ(g.right.actions, expected.right.actions);
+  EXPECT_EQ(g.left.actions, expected.left.actions);
+  EXPECT_EQ(g.right.ordered_chains, expected.right.ordered_chains);
+  EXPECT_EQ(g.left.ordered_chains, expected.left.ordered_chains);
+}
+
+TEST(GrammarFile, UnknownActionIsNamedWithItsLine) {
+  const auto file = write_text("bad.grammar.yaml",
+                               "format: handgrid-grammar/1\nhands:\n"
+                               "  left: {actions: [idle, juggle]}\n"
+                               "  right: {actions: [idle]}\n");
+  try {
+    formats::read_grammar(file);
+    FAIL() << "expected a FormatError";
+  } catch (const formats::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("juggle"), std::string::npos);
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+}  // namespace
