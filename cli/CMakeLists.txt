@@ -5,6 +5,12 @@ add_executable(handgrid
   progress_line.cpp
   commands/simulate.cpp
   commands/simulate_trajectories.cpp
+  commands/recording_tracking.cpp
+  commands/frame_annotation.cpp
+  commands/track.cpp
+  commands/evaluate_tracking.cpp
+  commands/skin_mask.cpp
+  commands/bench.cpp
   commands/train.cpp
   commands/evaluate.cpp
   commands/decode.cpp
@@ -14,7 +20,7 @@ add_executable(handgrid
 handgrid_target_defaults(handgrid)
 target_compile_definitions(handgrid PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid PRIVATE handgrid_base handgrid_formats handgrid_sim_motion
-                      handgrid_sim_render handgrid_tracker)
+                      handgrid_sim_render handgrid_tracker handgrid_daemon opencv_video)
 install(TARGETS handgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The recogniser's default grammar, beside the binary in the build tree as in a prefix.

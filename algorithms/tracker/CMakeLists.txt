@@ -1,15 +1,20 @@
-# Float reference occupancy-grid hand tracker (paper section III). Pure computation.
+# Occupancy-grid hand tracker (paper section III): the float reference and the integer path
+# beside it. Pure computation.
 add_library(handgrid_tracker STATIC
   grid_spec.cpp
   scale_space.cpp
   screen_rectangles.cpp
   skin_model.cpp
   occupancy_likelihood.cpp
+  skin_lookup.cpp
+  integer_kernels.cpp
+  occupancy_likelihood_q16.cpp
   hand_candidates.cpp
   sub_cell_refinement.cpp
   hand_kalman.cpp
   hand_track.cpp
   hand_tracker.cpp
+  tracking_accuracy.cpp
   ${PROJECT_SOURCE_DIR}/algorithms/geometry/triangulation.cpp
 )
 handgrid_target_defaults(handgrid_tracker)

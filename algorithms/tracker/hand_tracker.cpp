@@ -1,6 +1,7 @@
 // Per-frame pipeline of the float reference tracker.
 #include "algorithms/tracker/hand_tracker.hpp"
 
+#include "algorithms/tracker/integer_kernels.hpp"
 #include "algorithms/tracker/scale_space.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -12,11 +13,11 @@
 namespace handgrid::tracker {
 namespace {
 
-HandEstimate estimate_of(const HandTrack& track) {
+HandEstimate estimate_of(const HandTrack& track, const cv::Vec3d& palm_offset_m) {
   HandEstimate out;
   if (!track.confirmed()) return out;
   out.valid = true;
-  out.position_m = track.position_m();
+  out.position_m = track.position_m() + palm_offset_m;
   out.velocity_m_s = track.velocity_m_s();
   out.confidence = track.confidence();
   return out;
@@ -35,6 +36,7 @@ HandTracker::HandTracker(const RigCalibration& rig, const TrackerConfig& config,
       skin_(std::move(skin)),
       rectangles_(ScreenRectangles::build(rig, config.grid, config.scale_level)),
       occupancy_(config.min_cameras_seeing),
+      occupancy_q16_(config.min_cameras_seeing),
       candidates_(config.grid, config.split),
       refinement_(rig, config.grid, config.scale_level, config.min_cameras_seeing,
                   config.refinement),
@@ -42,18 +44,82 @@ HandTracker::HandTracker(const RigCalibration& rig, const TrackerConfig& config,
       right_(config.grid, config.track),
       scaled_(rig.cameras.size()),
       hsv_(rig.cameras.size()),
-      masks_(rig.cameras.size()) {
+      masks_(rig.cameras.size()),
+      halvings_(rig.cameras.size(),
+                std::vector<cv::Mat>(static_cast<std::size_t>(std::max(0, config.scale_level)))) {
   if (rig.cameras.empty()) throw std::invalid_argument("hand tracker: the rig has no cameras");
+  if (config.fixed_point) skin_lookup_.emplace(skin_, config.skin_threshold);
   likelihood_.reserve(static_cast<std::size_t>(config.grid.cell_count()));
+  likelihood_q16_.reserve(static_cast<std::size_t>(config.grid.cell_count()));
 }
 
-void HandTracker::refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m) {
+void HandTracker::segment(const cv::Mat& image, std::size_t camera) {
+  if (!skin_lookup_) {
+    downsample(image, config_.scale_level, scaled_[camera]);
+    cv::cvtColor(scaled_[camera], hsv_[camera], cv::COLOR_BGR2HSV);
+    skin_.skin_mask_hsv(hsv_[camera], config_.skin_threshold, masks_[camera]);
+    return;
+  }
+  // Integer halvings while the size is even (always for the calibrated 640x480 at the default
+  // levels); an odd size falls back to the area resize, which gives the same pixels.
+  const cv::Mat* level = &image;
+  std::vector<cv::Mat>& halvings = halvings_[camera];
+  for (std::size_t k = 0; k < halvings.size(); ++k) {
+    if (level->cols % 2 != 0 || level->rows % 2 != 0) {
+      downsample(image, config_.scale_level, halvings.back());
+      level = &halvings.back();
+      break;
+    }
+    halve_bgr(*level, halvings[k]);
+    level = &halvings[k];
+  }
+  skin_lookup_->mask_bgr(*level, masks_[camera]);
+}
+
+const std::vector<cv::Mat>& HandTracker::mask_integrals() const {
+  return skin_lookup_ ? occupancy_q16_.mask_integrals() : occupancy_.mask_integrals();
+}
+
+void HandTracker::refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
+                         const std::optional<cv::Vec3d>& own_m,
+                         const std::optional<cv::Vec3d>& other_m) {
   if (!hand.present) return;
   const RefinedHand refined =
-      refinement_.refine(prediction_m.value_or(hand.position_m), occupancy_.mask_integrals());
+      refinement_.refine(prediction_m.value_or(hand.position_m), mask_integrals(), own_m, other_m);
   if (refined.likelihood <= config_.cell_prior) return;
   hand.position_m = refined.position_m;
   hand.peak_likelihood = refined.likelihood;
+}
+
+void HandTracker::separate_collapsed_hands(const HandObservations& grid_estimates,
+                                           const HandSeeds& seeds) {
+  HandObservation& left = observations_.left;
+  HandObservation& right = observations_.right;
+  if (!left.present || !right.present ||
+      cv::norm(left.position_m - right.position_m) >= config_.collapsed_hands_m) {
+    return;
+  }
+  // Both searches settled on one hand; the one whose grid estimate lies farther from that point
+  // searches again, restricted to its side of the two grid estimates.
+  const bool redo_left = cv::norm(grid_estimates.left.position_m - left.position_m) >
+                         cv::norm(grid_estimates.right.position_m - right.position_m);
+  if (redo_left) {
+    left = grid_estimates.left;
+    refine(left, seeds.left_m, grid_estimates.left.position_m, grid_estimates.right.position_m);
+  } else {
+    right = grid_estimates.right;
+    refine(right, seeds.right_m, grid_estimates.right.position_m, grid_estimates.left.position_m);
+  }
+}
+
+void HandTracker::suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
+                                           const std::optional<cv::Vec3d>& other_prediction_m) {
+  // A hand that left the volume must not come back as a second track on the hand still tracked:
+  // the split readily halves one hand's cells when it has only one seed.
+  if (!hand.present || track.phase() != HandTrack::Phase::idle || !other_prediction_m) return;
+  if (cv::norm(hand.position_m - *other_prediction_m) < config_.new_track_separation_m) {
+    hand.present = false;
+  }
 }
 
 TrackedHands HandTracker::update(const std::vector<cv::Mat>& bgr_images, std::int64_t t_us) {
@@ -69,21 +135,31 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& bgr_images, std::in
                                   " is not a " + std::to_string(calibrated.width) + "x" +
                                   std::to_string(calibrated.height) + " BGR image");
     }
-    downsample(image, config_.scale_level, scaled_[c]);
-    cv::cvtColor(scaled_[c], hsv_[c], cv::COLOR_BGR2HSV);
-    skin_.skin_mask_hsv(hsv_[c], config_.skin_threshold, masks_[c]);
+    segment(image, c);
   }
-  occupancy_.compute(rectangles_, masks_, likelihood_);
+  if (skin_lookup_) {
+    occupancy_q16_.compute(rectangles_, masks_, likelihood_q16_);
+    likelihood_.resize(likelihood_q16_.size());
+    for (std::size_t cell = 0; cell < likelihood_q16_.size(); ++cell) {
+      likelihood_[cell] = static_cast<float>(likelihood_q16_[cell]) / kOneQ16;
+    }
+  } else {
+    occupancy_.compute(rectangles_, masks_, likelihood_);
+  }
 
   const HandSeeds seeds{left_.predicted_position_m(t_us), right_.predicted_position_m(t_us)};
   observations_ = candidates_.split(likelihood_, config_.cell_prior, seeds);
   // A track's prediction is a better place to search than the grid estimate: where the hands'
   // views cross, two cameras also see skin at "ghost" points that no hand occupies.
-  refine(observations_.left, seeds.left_m);
-  refine(observations_.right, seeds.right_m);
+  const HandObservations grid_estimates = observations_;
+  refine(observations_.left, seeds.left_m, std::nullopt, std::nullopt);
+  refine(observations_.right, seeds.right_m, std::nullopt, std::nullopt);
+  separate_collapsed_hands(grid_estimates, seeds);
+  suppress_duplicate_start(observations_.left, left_, seeds.right_m);
+  suppress_duplicate_start(observations_.right, right_, seeds.left_m);
   left_.step(t_us, measured(observations_.left), observations_.left.peak_likelihood);
   right_.step(t_us, measured(observations_.right), observations_.right.peak_likelihood);
-  return {estimate_of(left_), estimate_of(right_)};
+  return {estimate_of(left_, config_.palm_offset_m), estimate_of(right_, config_.palm_offset_m)};
 }
 
 }  // namespace handgrid::tracker

@@ -7,7 +7,9 @@
 #include "algorithms/tracker/hand_candidates.hpp"
 #include "algorithms/tracker/hand_track.hpp"
 #include "algorithms/tracker/occupancy_likelihood.hpp"
+#include "algorithms/tracker/occupancy_likelihood_q16.hpp"
 #include "algorithms/tracker/screen_rectangles.hpp"
+#include "algorithms/tracker/skin_lookup.hpp"
 #include "algorithms/tracker/skin_model.hpp"
 #include "algorithms/tracker/sub_cell_refinement.hpp"
 
@@ -21,7 +23,12 @@ namespace handgrid::tracker {
 
 struct TrackerConfig {
   GridSpec grid;
-  int scale_level = 1;          // 640x480 frames are evaluated at 320x240
+  int scale_level = 1;  // 640x480 frames are evaluated at 320x240
+  // The integer path (colour lookup table, integer scale space and integral images, Q16 cell
+  // likelihoods) instead of the float reference (HSV conversion, histogram, float products).
+  // Off by default: per cell the two agree within 2.5 / 65536, but the candidate stage turns
+  // such differences into different peaks on some recordings (docs/accuracy.md).
+  bool fixed_point = false;
   float skin_threshold = 0.4f;  // skin probability at which a pixel counts as skin
   float cell_prior = 0.05f;     // cells at or below this likelihood are no hand candidates
   // Cells seen by fewer cameras get no likelihood; see OccupancyLikelihood.
@@ -29,6 +36,15 @@ struct TrackerConfig {
   HandSplitConfig split;
   SubCellRefinementConfig refinement;
   HandTrackConfig track;
+  // Added to every reported position: from where the cube fits the skin to the palm centre. The
+  // visible skin of a hand extends back along the wrist towards the worker, so the fit sits
+  // nearer the worker and lower than the palm; measured on training recordings (docs/accuracy.md).
+  cv::Vec3d palm_offset_m{0.003, 0.012, 0.008};
+  // Two refined hands closer than this have both settled on one of them (hands are not closer
+  // than a palm's width apart).
+  double collapsed_hands_m = 0.03;
+  // A track starts only from an observation at least this far from the other hand's track.
+  double new_track_separation_m = 0.15;
 };
 
 struct HandEstimate {
@@ -60,19 +76,29 @@ class HandTracker {
   const TrackerConfig& config() const { return config_; }
 
  private:
-  void refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m);
+  void segment(const cv::Mat& image, std::size_t camera);
+  const std::vector<cv::Mat>& mask_integrals() const;
+  void refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
+              const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m);
+  void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
+                                const std::optional<cv::Vec3d>& other_prediction_m);
+  void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);
 
   RigCalibration rig_;
   TrackerConfig config_;
   SkinModel skin_;
   ScreenRectangles rectangles_;
   OccupancyLikelihood occupancy_;
+  OccupancyLikelihoodQ16 occupancy_q16_;
+  std::optional<SkinLookup> skin_lookup_;  // fixed point only
   HandCandidates candidates_;
   SubCellRefinement refinement_;
   HandTrack left_, right_;
 
   std::vector<cv::Mat> scaled_, hsv_, masks_;
+  std::vector<std::vector<cv::Mat>> halvings_;  // per camera, the integer scale-space levels
   std::vector<float> likelihood_;
+  std::vector<LikelihoodQ16> likelihood_q16_;
   HandObservations observations_;
 };
 

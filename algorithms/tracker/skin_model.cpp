@@ -28,7 +28,10 @@ double skin_prior(double hue, double saturation) {
   const double hue_upper = std::clamp(13.0 + 20.0 * (saturation - 0.15), 13.0, 22.0);
   const double hue_term =
       ramp(signed_hue, -11.0, -8.0) * ramp(signed_hue, hue_upper + 3.0, hue_upper);
-  return hue_term * saturation_term;
+  // Strongly saturated pure reds to magentas are fabric (a maroon shirt), not skin: skin that
+  // saturated is always yellower.
+  const double saturated_red = ramp(saturation, 0.5, 0.6) * ramp(signed_hue, 4.0, 1.0);
+  return hue_term * saturation_term * (1.0 - saturated_red);
 }
 
 void check_bins(int hue_bins, int saturation_bins) {

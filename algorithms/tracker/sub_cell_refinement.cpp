@@ -52,10 +52,17 @@ float SubCellRefinement::likelihood_at(const cv::Vec3d& centre_m,
 }
 
 RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
-                                      const std::vector<cv::Mat>& mask_integrals) {
+                                      const std::vector<cv::Mat>& mask_integrals,
+                                      const std::optional<cv::Vec3d>& own_m,
+                                      const std::optional<cv::Vec3d>& other_m) {
+  auto eligible = [&](const cv::Vec3d& p) {
+    return !own_m || !other_m ||
+           cv::norm(p - *own_m, cv::NORM_L2SQR) <= cv::norm(p - *other_m, cv::NORM_L2SQR);
+  };
   cv::Vec3d centre_m = start_m;
   float best = 0.f;
   for (const cv::Vec3d& offset : search_offsets_m_) {
+    if (!eligible(start_m + offset)) continue;
     const float l = likelihood_at(start_m + offset, mask_integrals);
     if (l > best) {
       best = l;
@@ -65,7 +72,8 @@ RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
   RefinedHand out{start_m, 0.f};
   if (best <= 0.f) return out;
   for (std::size_t n = 0; n < fine_offsets_m_.size(); ++n) {
-    fine_likelihood_[n] = likelihood_at(centre_m + fine_offsets_m_[n], mask_integrals);
+    const cv::Vec3d p = centre_m + fine_offsets_m_[n];
+    fine_likelihood_[n] = eligible(p) ? likelihood_at(p, mask_integrals) : 0.f;
     out.likelihood = std::max(out.likelihood, fine_likelihood_[n]);
   }
   const float plateau = static_cast<float>(config_.plateau_fraction) * out.likelihood;

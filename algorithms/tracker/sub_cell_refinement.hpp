@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace handgrid::tracker {
@@ -37,8 +38,13 @@ class SubCellRefinement {
   // `centre_m`, from the cameras' CV_32S mask integral images at the scale level.
   float likelihood_at(const cv::Vec3d& centre_m, const std::vector<cv::Mat>& mask_integrals) const;
 
-  // Searches around `start_m` (a track's prediction, or the grid estimate of a new hand).
-  RefinedHand refine(const cv::Vec3d& start_m, const std::vector<cv::Mat>& mask_integrals);
+  // Searches around `start_m` (a track's prediction, or the grid estimate of a new hand). With
+  // `own_m` and `other_m` (this and the other hand's grid estimates) only points nearer to own_m
+  // than to other_m are eligible: hands a few centimetres apart otherwise both settle on the
+  // one that fits the cube better.
+  RefinedHand refine(const cv::Vec3d& start_m, const std::vector<cv::Mat>& mask_integrals,
+                     const std::optional<cv::Vec3d>& own_m = std::nullopt,
+                     const std::optional<cv::Vec3d>& other_m = std::nullopt);
 
  private:
   std::vector<CameraCalibration> cameras_;

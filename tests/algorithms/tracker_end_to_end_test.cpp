@@ -12,6 +12,13 @@ namespace {
 
 constexpr std::int64_t kFrame_us = 16667;
 
+// A synthetic cube's centre is its truth: no skin-to-palm offset applies.
+TrackerConfig cube_config() {
+  TrackerConfig config;
+  config.palm_offset_m = {0.0, 0.0, 0.0};
+  return config;
+}
+
 std::vector<cv::Mat> render(const RigCalibration& rig, const std::vector<cv::Vec3d>& hands_m) {
   std::vector<cv::Mat> images;
   for (const CameraCalibration& camera : rig.cameras) {
@@ -30,7 +37,7 @@ void expect_hand(const HandEstimate& hand, const cv::Vec3d& truth_m) {
 
 TEST(TrackerEndToEnd, TwoStaticHandsWithinTwoCentimetres) {
   const RigCalibration rig = test::front_and_side_rig();
-  HandTracker tracker(rig, TrackerConfig{}, SkinModel::default_model());
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   const std::vector<cv::Vec3d> truth{{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}};
   const std::vector<cv::Mat> frames = render(rig, truth);
   TrackedHands hands;
@@ -42,7 +49,7 @@ TEST(TrackerEndToEnd, TwoStaticHandsWithinTwoCentimetres) {
 
 TEST(TrackerEndToEnd, MovingHandsKeepTheirNames) {
   const RigCalibration rig = test::front_and_side_rig();
-  HandTracker tracker(rig, TrackerConfig{}, SkinModel::default_model());
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   // Both hands move towards the tower at 0.3 m/s, at different heights.
   const int frames = 60;
   for (int k = 0; k < frames; ++k) {
@@ -58,7 +65,7 @@ TEST(TrackerEndToEnd, MovingHandsKeepTheirNames) {
 
 TEST(TrackerEndToEnd, EmptySceneHasNoHands) {
   const RigCalibration rig = test::front_and_side_rig();
-  HandTracker tracker(rig, TrackerConfig{}, SkinModel::default_model());
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   TrackedHands hands;
   for (int k = 0; k < 5; ++k) hands = tracker.update(render(rig, {}), k * kFrame_us);
   EXPECT_FALSE(hands.left.valid);
@@ -67,7 +74,7 @@ TEST(TrackerEndToEnd, EmptySceneHasNoHands) {
 
 TEST(TrackerEndToEnd, RejectsWrongFrameSet) {
   const RigCalibration rig = test::front_and_side_rig();
-  HandTracker tracker(rig, TrackerConfig{}, SkinModel::default_model());
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   EXPECT_THROW(tracker.update({cv::Mat(480, 640, CV_8UC3)}, 0), std::invalid_argument);
   EXPECT_THROW(tracker.update({cv::Mat(240, 320, CV_8UC3), cv::Mat(240, 320, CV_8UC3)}, 0),
                std::invalid_argument);
@@ -75,7 +82,7 @@ TEST(TrackerEndToEnd, RejectsWrongFrameSet) {
 
 TEST(TrackerEndToEnd, FramePairTimeIsReported) {
   const RigCalibration rig = test::front_and_side_rig();
-  HandTracker tracker(rig, TrackerConfig{}, SkinModel::default_model());
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   const std::vector<cv::Mat> frames = render(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}});
   const int pairs = 300;
   const auto start = std::chrono::steady_clock::now();

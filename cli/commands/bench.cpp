@@ -1,0 +1,254 @@
+// handgrid bench: our pipeline against a plain OpenCV float implementation of the same steps, on
+// the same frames in one process, interleaved over several rounds.
+#include "algorithms/tracker/hand_kalman.hpp"
+#include "algorithms/tracker/hand_tracker.hpp"
+#include "algorithms/tracker/integer_kernels.hpp"
+#include "algorithms/tracker/occupancy_likelihood_q16.hpp"
+#include "algorithms/tracker/skin_lookup.hpp"
+#include "base/command_line.hpp"
+#include "cli/subcommand.hpp"
+#include "formats/recording.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+
+namespace handgrid::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double us_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+// Microseconds per frame pair of each stage, and the whole.
+struct StageTimes {
+  double scale_us = 0, skin_us = 0, cells_us = 0, kalman_us = 0;
+  double total() const { return scale_us + skin_us + cells_us + kalman_us; }
+  void keep_minimum(const StageTimes& o) {
+    scale_us = std::min(scale_us, o.scale_us);
+    skin_us = std::min(skin_us, o.skin_us);
+    cells_us = std::min(cells_us, o.cells_us);
+    kalman_us = std::min(kalman_us, o.kalman_us);
+  }
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using FramePairs = std::vector<std::vector<cv::Mat>>;
+
+class OurPipeline {
+ public:
+  OurPipeline(const RigCalibration& rig, const tracker::TrackerConfig& config)
+      : rectangles_(tracker::ScreenRectangles::build(rig, config.grid, 1)),
+        lookup_(tracker::SkinModel::default_model(), config.skin_threshold),
+        occupancy_(config.min_cameras_seeing),
+        halves_(rig.cameras.size()),
+        masks_(rig.cameras.size()) {}
+
+  StageTimes run(const FramePairs& pairs) {
+    StageTimes t;
+    for (const auto& images : pairs) {
+      auto start = Clock::now();
+      for (std::size_t c = 0; c < images.size(); ++c) tracker::halve_bgr(images[c], halves_[c]);
+      t.scale_us += us_since(start);
+      start = Clock::now();
+      for (std::size_t c = 0; c < images.size(); ++c) lookup_.mask_bgr(halves_[c], masks_[c]);
+      t.skin_us += us_since(start);
+      start = Clock::now();
+      occupancy_.compute(rectangles_, masks_, likelihood_);
+      t.cells_us += us_since(start);
+      start = Clock::now();
+      for (tracker::HandKalman& k : kalman_) {
+        k.predict(1.0 / 60.0);
+        k.update({0.8, 0.1, 0.1});
+      }
+      t.kalman_us += us_since(start);
+    }
+    return t;
+  }
+
+ private:
+  tracker::ScreenRectangles rectangles_;
+  tracker::SkinLookup lookup_;
+  tracker::OccupancyLikelihoodQ16 occupancy_;
+  std::vector<cv::Mat> halves_, masks_;
+  std::vector<tracker::LikelihoodQ16> likelihood_;
+  tracker::HandKalman kalman_[2];
+};
+
+class OpencvReference {
+ public:
+  OpencvReference(const RigCalibration& rig, const tracker::TrackerConfig& config)
+      : rectangles_(tracker::ScreenRectangles::build(rig, config.grid, 1)),
+        threshold_(config.skin_threshold),
+        cameras_(rig.cameras.size()) {
+    const tracker::SkinModel model = tracker::SkinModel::default_model();
+    const int sizes[] = {model.hue_bins(), model.saturation_bins()};
+    histogram_.create(2, sizes, CV_32F);
+    for (int h = 0; h < sizes[0]; ++h) {
+      for (int s = 0; s < sizes[1]; ++s) histogram_.at<float>(h, s) = model.bin_probability(h, s);
+    }
+    for (cv::KalmanFilter& k : kalman_) {
+      // Constant velocity in 3D: state x y z vx vy vz, position measured.
+      k.init(6, 3, 0, CV_64F);
+      cv::setIdentity(k.transitionMatrix);
+      for (int i = 0; i < 3; ++i) k.transitionMatrix.at<double>(i, i + 3) = 1.0 / 60.0;
+      k.measurementMatrix = cv::Mat::zeros(3, 6, CV_64F);
+      for (int i = 0; i < 3; ++i) k.measurementMatrix.at<double>(i, i) = 1.0;
+      cv::setIdentity(k.processNoiseCov, cv::Scalar::all(1e-4));
+      cv::setIdentity(k.measurementNoiseCov, cv::Scalar::all(1e-4));
+      cv::setIdentity(k.errorCovPost, cv::Scalar::all(1.0));
+    }
+  }
+
+  StageTimes run(const FramePairs& pairs) {
+    StageTimes t;
+    const float hue_range[] = {0, 180}, saturation_range[] = {0, 256};
+    const float* ranges[] = {hue_range, saturation_range};
+    const int channels[] = {0, 1};
+    for (const auto& images : pairs) {
+      auto start = Clock::now();
+      for (std::size_t c = 0; c < images.size(); ++c) {
+        cv::resize(images[c], cameras_[c].scaled, {images[c].cols / 2, images[c].rows / 2}, 0, 0,
+                   cv::INTER_AREA);
+      }
+      t.scale_us += us_since(start);
+      start = Clock::now();
+      for (Camera& cam : cameras_) {
+        cv::cvtColor(cam.scaled, cam.hsv, cv::COLOR_BGR2HSV);
+        cv::calcBackProject(&cam.hsv, 1, channels, histogram_, cam.probability, ranges, 1.0);
+        cv::threshold(cam.probability, cam.mask, threshold_ - 1e-6, 255.0, cv::THRESH_BINARY);
+      }
+      t.skin_us += us_since(start);
+      start = Clock::now();
+      for (Camera& cam : cameras_) cv::integral(cam.mask, cam.integral, CV_64F);
+      likelihood_.resize(static_cast<std::size_t>(rectangles_.cell_count()));
+      for (int cell = 0; cell < rectangles_.cell_count(); ++cell) {
+        double product = 1.0;
+        int seeing = 0;
+        for (std::size_t c = 0; c < cameras_.size(); ++c) {
+          const tracker::ScreenRectangle& r = rectangles_.at(static_cast<int>(c), cell);
+          if (!r.visible()) continue;
+          ++seeing;
+          const cv::Mat& s = cameras_[c].integral;
+          const double sum = s.at<double>(r.y1, r.x1) - s.at<double>(r.y0, r.x1) -
+                             s.at<double>(r.y1, r.x0) + s.at<double>(r.y0, r.x0);
+          product *= sum / 255.0 / r.area_px;
+        }
+        likelihood_[static_cast<std::size_t>(cell)] = seeing >= 2 ? product : 0.0;
+      }
+      t.cells_us += us_since(start);
+      start = Clock::now();
+      const cv::Mat measurement = (cv::Mat_<double>(3, 1) << 0.8, 0.1, 0.1);
+      for (cv::KalmanFilter& k : kalman_) {
+        k.predict();
+        k.correct(measurement);
+      }
+      t.kalman_us += us_since(start);
+    }
+    return t;
+  }
+
+ private:
+  struct Camera {
+    cv::Mat scaled, hsv, probability, mask, integral;
+  };
+  tracker::ScreenRectangles rectangles_;
+  double threshold_;
+  cv::Mat histogram_;
+  std::vector<Camera> cameras_;
+  std::vector<double> likelihood_;
+  cv::KalmanFilter kalman_[2];
+};
+
+std::string stages_json(const StageTimes& t) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "{\"scale_us\":%.1f,\"skin_us\":%.1f,\"cells_us\":%.1f,\"kalman_us\":%.2f}",
+                t.scale_us, t.skin_us, t.cells_us, t.kalman_us);
+  return text;
+}
+
+}  // namespace
+
+int run_bench(const Arguments& args) {
+  CommandLine cli("handgrid bench",
+                  "Times our tracker stages (integer scale space, colour lookup, integer integral\n"
+                  "images and Q16 cells, our Kalman filters) against a plain OpenCV float version\n"
+                  "of the same steps (cv::resize, cvtColor HSV, calcBackProject, threshold,\n"
+                  "cv::integral, per-cell double likelihood, cv::KalmanFilter) at scale level 1,\n"
+                  "on the same frames held in memory, alternating the two every round. Each\n"
+                  "stage's figure is its fastest round, in microseconds per frame pair; the whole\n"
+                  "tracker (with split, refinement and tracks) is timed too.");
+  cli.option("recording", "DIR", "recording whose frames to use", std::nullopt, true)
+      .option("frames", "N", "frame pairs to load", "120")
+      .option("rounds", "N", "rounds, each running both pipelines over all frames", "5")
+      .flag("json", "print one JSON line");
+  if (!cli.parse(args)) return 0;
+  const formats::RecordingReader recording = formats::RecordingReader::open(cli.get("recording"));
+  const auto wanted = static_cast<std::size_t>(cli.get_int("frames", 1, 100000));
+  const int rounds = static_cast<int>(cli.get_int("rounds", 1, 1000));
+  const std::size_t count = std::min(wanted, recording.frames().size());
+  FramePairs pairs(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t c = 0; c < recording.info().cameras.size(); ++c) {
+      pairs[i].push_back(recording.read_image(c, recording.frames()[i].frame));
+    }
+  }
+  tracker::TrackerConfig config;
+  config.scale_level = 1;
+  OurPipeline ours(recording.calibration(), config);
+  OpencvReference reference(recording.calibration(), config);
+  config.fixed_point = true;
+  tracker::HandTracker tracker(recording.calibration(), config,
+                               tracker::SkinModel::default_model());
+
+  StageTimes best_ours{kInf, kInf, kInf, kInf}, best_reference{kInf, kInf, kInf, kInf};
+  double best_tracker_us = kInf;
+  const double n = static_cast<double>(count);
+  for (int round = 0; round < rounds; ++round) {
+    StageTimes a = ours.run(pairs), b = reference.run(pairs);
+    for (double* v : {&a.scale_us, &a.skin_us, &a.cells_us, &a.kalman_us, &b.scale_us, &b.skin_us,
+                      &b.cells_us, &b.kalman_us}) {
+      *v /= n;
+    }
+    best_ours.keep_minimum(a);
+    best_reference.keep_minimum(b);
+    const auto start = Clock::now();
+    for (std::size_t i = 0; i < count; ++i) {
+      tracker.update(pairs[i], recording.frames()[i].t_us + round * 1000000000LL);
+    }
+    best_tracker_us = std::min(best_tracker_us, us_since(start) / n);
+  }
+  const double speedup = best_reference.total() / best_ours.total();
+  if (cli.get_flag("json")) {
+    std::printf(
+        "{\"frames\":%zu,\"pipeline_us_per_pair\":%.1f,\"opencv_reference_us_per_pair\":%.1f,"
+        "\"speedup\":%.2f,\"whole_tracker_us_per_pair\":%.1f,\"stages\":{\"pipeline\":%s,"
+        "\"opencv_reference\":%s}}\n",
+        count, best_ours.total(), best_reference.total(), speedup, best_tracker_us,
+        stages_json(best_ours).c_str(), stages_json(best_reference).c_str());
+    return 0;
+  }
+  std::printf("%zu frame pairs, %d rounds, fastest round per stage, us per frame pair\n", count,
+              rounds);
+  std::printf("  stage         ours   opencv\n");
+  std::printf("  scale      %7.1f  %7.1f\n", best_ours.scale_us, best_reference.scale_us);
+  std::printf("  skin       %7.1f  %7.1f\n", best_ours.skin_us, best_reference.skin_us);
+  std::printf("  cells      %7.1f  %7.1f\n", best_ours.cells_us, best_reference.cells_us);
+  std::printf("  kalman     %7.2f  %7.2f\n", best_ours.kalman_us, best_reference.kalman_us);
+  std::printf("  total      %7.1f  %7.1f  speedup %.2f\n", best_ours.total(),
+              best_reference.total(), speedup);
+  std::printf("  whole tracker (integer path, with split, refinement, tracks): %.1f\n",
+              best_tracker_us);
+  return 0;
+}
+
+}  // namespace handgrid::cli

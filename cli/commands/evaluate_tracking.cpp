@@ -1,0 +1,105 @@
+// handgrid evaluate-tracking: tracking accuracy against truth.csv over one or more recordings.
+#include "base/command_line.hpp"
+#include "cli/commands/recording_tracking.hpp"
+#include "cli/subcommand.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace handgrid::cli {
+namespace {
+
+std::string hand_json(const tracker::HandAccuracy& a) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "{\"frames_in_volume\":%d,\"valid_fraction\":%.4f,"
+                "\"mean_error_m\":[%.4f,%.4f,%.4f],\"error_std_m\":[%.4f,%.4f,%.4f],"
+                "\"rmse_3d_m\":%.4f,\"max_error_m\":%.4f}",
+                a.frames_in_volume, a.valid_fraction(), a.mean_error_m[0], a.mean_error_m[1],
+                a.mean_error_m[2], a.error_std_m[0], a.error_std_m[1], a.error_std_m[2],
+                a.rmse_3d_m, a.max_error_m);
+  return text;
+}
+
+std::string hand_line(const char* name, const tracker::HandAccuracy& a) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "  %-5s valid %6.2f%% of %5d  std x/y/z %.4f %.4f %.4f m  mean %+.4f %+.4f %+.4f m"
+                "  rmse %.4f m  max %.3f m\n",
+                name, 100.0 * a.valid_fraction(), a.frames_in_volume, a.error_std_m[0],
+                a.error_std_m[1], a.error_std_m[2], a.mean_error_m[0], a.mean_error_m[1],
+                a.mean_error_m[2], a.rmse_3d_m, a.max_error_m);
+  return text;
+}
+
+void print_accuracy(const std::string& title, const tracker::TrackingAccuracy& a) {
+  std::cout << title << "\n"
+            << hand_line("left", a.left) << hand_line("right", a.right) << "  swaps " << a.swaps
+            << " (" << a.swapped_frames << " frames crossed)\n";
+}
+
+// Recording folders are the arguments that are neither options nor option values.
+void split_arguments(const Arguments& args, Arguments& dirs, Arguments& options) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.rfind("--", 0) != 0 && arg != "-h") {
+      dirs.push_back(arg);
+      continue;
+    }
+    options.push_back(arg);
+    const bool takes_value = arg == "--config" || arg == "--track";
+    if (takes_value && i + 1 < args.size()) options.push_back(args[++i]);
+  }
+}
+
+}  // namespace
+
+int run_evaluate_tracking(const Arguments& args) {
+  CommandLine cli("handgrid evaluate-tracking DIR...",
+                  "Runs the tracker on each recording (or reads --track for a single one) and\n"
+                  "compares it with the recording's truth.csv: per hand the share of frames it is\n"
+                  "reported while truly inside the volume of interest, the per-axis mean and\n"
+                  "standard deviation of the error, the 3D RMSE, and left/right swaps.");
+  cli.option("config", "FILE", "handgridd configuration whose tracker keys to use")
+      .option("track", "FILE", "an existing track.csv of the (single) recording instead")
+      .flag("fixed-point", "run the integer path of the tracker instead of the float reference")
+      .flag("json", "print one JSON line with the totals instead of the table");
+  Arguments dirs, options;
+  split_arguments(args, dirs, options);
+  if (!cli.parse(options)) return 0;
+  if (dirs.empty()) throw UsageError("handgrid evaluate-tracking: give at least one DIR");
+  if (cli.has("track") && dirs.size() != 1) {
+    throw UsageError("handgrid evaluate-tracking: --track needs exactly one DIR");
+  }
+  tracker::TrackerConfig config =
+      tracker_config_for(cli.has("config") ? cli.get("config") : std::string());
+  if (cli.get_flag("fixed-point")) config.fixed_point = true;
+  const bool json = cli.get_flag("json");
+
+  tracker::TrackingAccuracyAccumulator total(config.grid);
+  for (const std::string& dir : dirs) {
+    const formats::RecordingReader recording = formats::RecordingReader::open(dir);
+    if (recording.truth().empty()) {
+      throw UsageError("handgrid evaluate-tracking: " + dir + " has no truth.csv");
+    }
+    const std::vector<formats::TrackRow> track =
+        cli.has("track") ? formats::read_track(cli.get("track"))
+                         : track_recording(recording, config, "handgrid evaluate-tracking " + dir);
+    tracker::TrackingAccuracyAccumulator one(config.grid);
+    add_to_accuracy(recording.truth(), track, one);
+    add_to_accuracy(recording.truth(), track, total);
+    if (!json) print_accuracy(dir, one.result());
+  }
+  const tracker::TrackingAccuracy a = total.result();
+  if (json) {
+    std::cout << "{\"recordings\":" << dirs.size() << ",\"left\":" << hand_json(a.left)
+              << ",\"right\":" << hand_json(a.right) << ",\"swaps\":" << a.swaps
+              << ",\"swapped_frames\":" << a.swapped_frames << "}\n";
+  } else if (dirs.size() > 1) {
+    print_accuracy("all " + std::to_string(dirs.size()) + " recordings", a);
+  }
+  return 0;
+}
+
+}  // namespace handgrid::cli

@@ -1,0 +1,66 @@
+// The tracker over a recording's frame pairs, and truth/track pairing.
+#include "cli/commands/recording_tracking.hpp"
+
+#include "cli/progress_line.hpp"
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/daemon_setup.hpp"
+
+#include <map>
+
+namespace handgrid::cli {
+
+tracker::TrackerConfig tracker_config_for(const std::string& config_file) {
+  if (config_file.empty()) return tracker::TrackerConfig{};
+  return daemon::tracker_config_from(daemon::load_config(config_file));
+}
+
+std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& recording,
+                                               const tracker::TrackerConfig& config,
+                                               const std::string& task,
+                                               const TrackedFrameSink& sink) {
+  tracker::HandTracker tracker(recording.calibration(), config,
+                               tracker::SkinModel::default_model());
+  const auto& frames = recording.frames();
+  const std::size_t cameras = recording.info().cameras.size();
+  std::vector<formats::TrackRow> rows;
+  rows.reserve(frames.size());
+  std::vector<cv::Mat> images(cameras);
+  ProgressLine progress(task, static_cast<long long>(frames.size()));
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    for (std::size_t c = 0; c < cameras; ++c) images[c] = recording.read_image(c, frames[i].frame);
+    const tracker::TrackedHands hands = tracker.update(images, frames[i].t_us);
+    formats::TrackRow row;
+    row.frame = frames[i].frame;
+    row.t_us = frames[i].t_us;
+    row.left_valid = hands.left.valid;
+    row.left_m = hands.left.position_m;
+    row.right_valid = hands.right.valid;
+    row.right_m = hands.right.position_m;
+    if (sink) sink(frames[i].frame, images, tracker, hands);
+    rows.push_back(row);
+    progress.update(static_cast<long long>(i + 1));
+  }
+  progress.finish();
+  return rows;
+}
+
+void add_to_accuracy(const std::vector<formats::TruthRow>& truth,
+                     const std::vector<formats::TrackRow>& track,
+                     tracker::TrackingAccuracyAccumulator& accumulator) {
+  std::map<std::int64_t, const formats::TrackRow*> by_frame;
+  for (const formats::TrackRow& row : track) by_frame[row.frame] = &row;
+  for (const formats::TruthRow& t : truth) {
+    const auto found = by_frame.find(t.frame);
+    if (found == by_frame.end()) continue;
+    const formats::TrackRow& r = *found->second;
+    tracker::HandPairSample sample;
+    sample.left_truth_m = t.left_m;
+    sample.right_truth_m = t.right_m;
+    if (r.left_valid) sample.left_estimate_m = r.left_m;
+    if (r.right_valid) sample.right_estimate_m = r.right_m;
+    accumulator.add(sample);
+  }
+  accumulator.end_sequence();
+}
+
+}  // namespace handgrid::cli

@@ -1,0 +1,35 @@
+// Running the tracker over a recording, shared by the commands that track, evaluate and annotate.
+#pragma once
+
+#include "algorithms/tracker/hand_tracker.hpp"
+#include "algorithms/tracker/tracking_accuracy.hpp"
+#include "formats/recording.hpp"
+#include "formats/track_file.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace handgrid::cli {
+
+// The tracker settings of a handgridd configuration file; the built-in defaults when empty.
+tracker::TrackerConfig tracker_config_for(const std::string& config_file);
+
+// Called after every frame pair with its index, the images, the tracker (for its masks and grid)
+// and what it reported.
+using TrackedFrameSink =
+    std::function<void(std::int64_t frame, const std::vector<cv::Mat>& images,
+                       const tracker::HandTracker& tracker, const tracker::TrackedHands& hands)>;
+
+// One track.csv row per frame pair of the recording, with a progress line named `task`.
+std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& recording,
+                                               const tracker::TrackerConfig& config,
+                                               const std::string& task,
+                                               const TrackedFrameSink& sink = {});
+
+// Feeds every frame that has truth into `accumulator`, pairing rows by frame index.
+void add_to_accuracy(const std::vector<formats::TruthRow>& truth,
+                     const std::vector<formats::TrackRow>& track,
+                     tracker::TrackingAccuracyAccumulator& accumulator);
+
+}  // namespace handgrid::cli

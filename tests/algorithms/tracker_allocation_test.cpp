@@ -1,0 +1,60 @@
+// The integer tracker path allocates nothing per frame pair once warmed up: every global
+// operator new of this test binary is counted.
+#include "algorithms/tracker/hand_tracker.hpp"
+#include "tests/algorithms/tracker_test_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace handgrid::tracker {
+namespace {
+
+constexpr std::int64_t kFrame_us = 16667;
+
+std::vector<cv::Mat> render(const RigCalibration& rig, const std::vector<cv::Vec3d>& hands_m) {
+  std::vector<cv::Mat> images;
+  for (const CameraCalibration& camera : rig.cameras) {
+    images.push_back(
+        test::render_cubes(camera, {rig.image_width, rig.image_height}, hands_m, 0.05));
+  }
+  return images;
+}
+
+TEST(TrackerAllocation, NoHeapAllocationPerFramePairAfterWarmUp) {
+  const RigCalibration rig = test::front_and_side_rig();
+  TrackerConfig config;
+  config.fixed_point = true;
+  HandTracker tracker(rig, config, SkinModel::default_model());
+  // Two frame sets alternate, so the hands move and both tracks run through split, refinement
+  // and filtering every frame.
+  const std::vector<cv::Mat> a = render(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}});
+  const std::vector<cv::Mat> b = render(rig, {{0.63, 0.05, 0.07}, {1.07, 0.20, 0.14}});
+  std::int64_t t_us = 0;
+  for (int k = 0; k < 10; ++k, t_us += kFrame_us) tracker.update(k % 2 ? b : a, t_us);
+  const long before = allocations.load();
+  ASSERT_GT(before, 0) << "the counting operator new is not in use";
+  TrackedHands hands;
+  for (int k = 0; k < 50; ++k, t_us += kFrame_us) hands = tracker.update(k % 2 ? b : a, t_us);
+  const long during = allocations.load() - before;
+  EXPECT_TRUE(hands.left.valid);
+  EXPECT_TRUE(hands.right.valid);
+  EXPECT_EQ(during, 0);
+}
+
+}  // namespace
+}  // namespace handgrid::tracker

@@ -1,0 +1,94 @@
+// Google Benchmark cases of the tracker kernels beside the OpenCV calls they replace, over image
+// size (scale-space level) and grid step. Not a test: run bin/handgrid_tracker_kernels_benchmark.
+#include "algorithms/tracker/integer_kernels.hpp"
+#include "algorithms/tracker/occupancy_likelihood.hpp"
+#include "algorithms/tracker/occupancy_likelihood_q16.hpp"
+#include "algorithms/tracker/skin_lookup.hpp"
+#include "tests/algorithms/tracker_test_scene.hpp"
+
+#include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
+
+namespace handgrid::tracker {
+namespace {
+
+const RigCalibration& rig() {
+  static const RigCalibration r = test::front_and_side_rig();
+  return r;
+}
+
+cv::Mat scene(int level) {
+  cv::Mat full = test::render_cubes(rig().cameras[0], {640, 480},
+                                    {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}}, 0.05);
+  for (int k = 0; k < level; ++k) cv::resize(full, full, {full.cols / 2, full.rows / 2});
+  return full;
+}
+
+void BM_HalveBgr(benchmark::State& state) {
+  const cv::Mat image = scene(0);
+  cv::Mat half;
+  for (auto _ : state) halve_bgr(image, half);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(image.total()));
+}
+void BM_OpencvResizeArea(benchmark::State& state) {
+  const cv::Mat image = scene(0);
+  cv::Mat half;
+  for (auto _ : state) cv::resize(image, half, {320, 240}, 0, 0, cv::INTER_AREA);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(image.total()));
+}
+
+void BM_SkinLookupMask(benchmark::State& state) {
+  const cv::Mat image = scene(static_cast<int>(state.range(0)));
+  static const SkinLookup lookup(SkinModel::default_model(), 0.4f);
+  cv::Mat mask;
+  for (auto _ : state) lookup.mask_bgr(image, mask);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(image.total()));
+}
+void BM_HsvHistogramMask(benchmark::State& state) {
+  const cv::Mat image = scene(static_cast<int>(state.range(0)));
+  const SkinModel model = SkinModel::default_model();
+  cv::Mat hsv, mask;
+  for (auto _ : state) {
+    cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);
+    model.skin_mask_hsv(hsv, 0.4f, mask);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(image.total()));
+}
+
+// range(0): grid step in millimetres (50, 20, 10); masks at scale level 1.
+template <bool kFixed>
+void BM_CellLikelihoods(benchmark::State& state) {
+  GridSpec grid;
+  grid.step_m = static_cast<double>(state.range(0)) / 1000.0;
+  const ScreenRectangles rectangles = ScreenRectangles::build(rig(), grid, 1);
+  std::vector<cv::Mat> masks;
+  for (const CameraCalibration& camera : rig().cameras) {
+    cv::Mat half;
+    halve_bgr(test::render_cubes(camera, {640, 480}, {{0.62, 0.04, 0.07}}, 0.05), half);
+    masks.push_back(SkinModel::default_model().skin_mask(half, 0.4f));
+  }
+  OccupancyLikelihood reference(2);
+  OccupancyLikelihoodQ16 fixed(2);
+  std::vector<float> likelihood;
+  std::vector<LikelihoodQ16> likelihood_q16;
+  for (auto _ : state) {
+    if constexpr (kFixed) {
+      fixed.compute(rectangles, masks, likelihood_q16);
+    } else {
+      reference.compute(rectangles, masks, likelihood);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * rectangles.cell_count());
+}
+
+BENCHMARK(BM_HalveBgr);
+BENCHMARK(BM_OpencvResizeArea);
+BENCHMARK(BM_SkinLookupMask)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(BM_HsvHistogramMask)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(BM_CellLikelihoods<true>)->Arg(50)->Arg(20)->Arg(10);
+BENCHMARK(BM_CellLikelihoods<false>)->Arg(50)->Arg(20)->Arg(10);
+
+}  // namespace
+}  // namespace handgrid::tracker
+
+BENCHMARK_MAIN();
