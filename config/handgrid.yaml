@@ -34,6 +34,22 @@ tracker:
   # Cells whose likelihood is below this global prior are not hand candidates.
   cell_prior: 0.05
 
+recognition:
+  # Recognise both hands' assembly steps from the tracked positions.
+  enabled: true
+  # Model file written by `handgrid train`, relative to this file. Empty: the model installed
+  # with handgrid, trained on the simulated workbench (share/handgrid/tower-task.model.yaml).
+  model:
+  # Longest delay, in seconds, from a frame to its decided actions.
+  max_latency_s: 0.3
+
+# Table zones of this workbench in the world frame, metres, named as the model was trained.
+# These are the simulated workbench's; measure your own desk's boxes.
+zones:
+  - {name: cube_vendor, min: [1.08, 0.12, 0.0], max: [1.38, 0.40, 0.20]}
+  - {name: bolt_box, min: [0.30, -0.04, 0.0], max: [0.58, 0.20, 0.20]}
+  - {name: tower, min: [0.72, 0.06, 0.0], max: [0.98, 0.32, 0.35]}
+
 log:
   # Live hand-position lines per second on standard output (the journal under systemd); 0 = off.
   hand_positions_hz: 10

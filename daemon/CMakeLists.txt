@@ -6,6 +6,7 @@ add_library(handgrid_daemon
 )
 handgrid_target_defaults(handgrid_daemon)
 target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_tracker
+                      handgrid_recognition handgrid_formats
                       yaml-cpp Threads::Threads)
 
 add_executable(handgridd handgridd_main.cpp)

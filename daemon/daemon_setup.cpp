@@ -3,6 +3,7 @@
 
 #include "base/install_paths.hpp"
 #include "drivers/camera/replay/replay_camera.hpp"
+#include "formats/model_file.hpp"
 
 #include <filesystem>
 #include <sstream>
@@ -28,6 +29,36 @@ tracker::TrackerConfig tracker_config_from(const DaemonConfig& config) {
   return t;
 }
 
+namespace {
+
+// Recognition needs a model; the embedded default uses the one the build trained, and runs
+// without recognition (saying so) when that was not built.
+RecognitionSetup recognition_setup(const DaemonConfig& config, std::string& description) {
+  if (!config.recognition_enabled) {
+    description = "recognition off (recognition.enabled is false)";
+    return {};
+  }
+  const std::filesystem::path model_file = config.recognition_model.empty()
+                                               ? share_dir() / "tower-task.model.yaml"
+                                               : config.recognition_model;
+  if (!std::filesystem::exists(model_file)) {
+    description = "recognition off: no model at " + model_file.string() +
+                  " (make one with handgrid train, or set recognition.model)";
+    return {};
+  }
+  RecognitionSetup setup;
+  setup.model =
+      std::make_unique<const recognition::RecognitionModel>(formats::read_model(model_file));
+  for (const auto& zone : config.zones) {
+    setup.zones.push_back({zone.name, zone.min_m, zone.max_m});
+  }
+  setup.options.max_latency_s = config.recognition_max_latency_s;
+  description = "recognition with " + model_file.string();
+  return setup;
+}
+
+}  // namespace
+
 RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options) {
   const std::filesystem::path recording_dir = config.replay_recording.empty()
                                                   ? share_dir() / "recordings" / "sim-default"
@@ -49,9 +80,13 @@ RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions&
               << " frame pairs at " << recording->info().fps << " fps"
               << (config.replay_loop ? ", looping" : "") << "), config "
               << (config.source.empty() ? std::string("embedded default") : config.source.string());
+  std::string recognition_description;
+  RecognitionSetup recognition = recognition_setup(config, recognition_description);
+  description << "; " << recognition_description;
   RunningPipeline running;
   running.pipeline = std::make_unique<TrackingPipeline>(
-      std::move(cameras), recording->calibration(), tracker_config_from(config), pipeline_options);
+      std::move(cameras), recording->calibration(), tracker_config_from(config), pipeline_options,
+      std::move(recognition));
   running.description = description.str();
   return running;
 }

@@ -22,14 +22,31 @@ void print_hand(const char* name, const handgrid::daemon::HandSnapshot& hand) {
   } else {
     std::printf(" %s=(  --     --     -- )", name);
   }
+  if (hand.recognition.decided) {
+    std::printf(" %-12s", std::string(handgrid::action_name(hand.recognition.action)).c_str());
+  }
 }
 
-void print_snapshot(const PipelineSnapshot& s) {
+void print_step(const char* name, const handgrid::daemon::HandRecognition& recognised) {
+  std::printf("  %s hand finished %s (%.2f s), %llu steps so far\n", name,
+              std::string(handgrid::action_name(recognised.last_step)).c_str(),
+              recognised.last_step_duration_s,
+              static_cast<unsigned long long>(recognised.steps_completed));
+}
+
+// Prints one live line, and a line for each hand whose step count moved since `previous`.
+void print_snapshot(const PipelineSnapshot& s, const PipelineSnapshot& previous) {
   std::printf("t=%8.3fs pairs=%6llu fps=%5.1f track=%6.2fms", static_cast<double>(s.t_us) * 1e-6,
               static_cast<unsigned long long>(s.pairs_processed), s.fps, s.track_us * 1e-3);
   print_hand("left", s.left);
   print_hand("right", s.right);
   std::printf("\n");
+  if (s.left.recognition.steps_completed != previous.left.recognition.steps_completed) {
+    print_step("left", s.left.recognition);
+  }
+  if (s.right.recognition.steps_completed != previous.right.recognition.steps_completed) {
+    print_step("right", s.right.recognition);
+  }
   std::fflush(stdout);
 }
 
@@ -82,20 +99,22 @@ int run(const std::vector<std::string>& args) {
   const double print_hz = config.hand_positions_hz;
   const long period_ns = print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L;
   const timespec wait{period_ns / 1'000'000'000L, period_ns % 1'000'000'000L};
-  std::uint64_t last_printed = 0;
+  PipelineSnapshot printed;
   int signal_number = 0;
   while (!pipeline.pipeline->finished()) {
     signal_number = sigtimedwait(&stop_signals, nullptr, &wait);
     if (signal_number > 0) break;
     const PipelineSnapshot& snapshot = pipeline.pipeline->snapshot();
-    if (print_hz > 0 && snapshot.pairs_processed != last_printed) {
-      print_snapshot(snapshot);
-      last_printed = snapshot.pairs_processed;
+    if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed) {
+      print_snapshot(snapshot, printed);
+      printed = snapshot;
     }
   }
   pipeline.pipeline->stop();
   const PipelineSnapshot& last = pipeline.pipeline->snapshot();
-  if (last.pairs_processed != last_printed) print_snapshot(last);
+  if (print_hz > 0 && last.pairs_processed != printed.pairs_processed) {
+    print_snapshot(last, printed);
+  }
   std::cout << "handgridd: stopped" << (signal_number > 0 ? " on signal" : "") << " after "
             << last.pairs_processed << " frame pairs (" << last.capture_dropped
             << " frames dropped, " << last.unpaired_dropped << " unpaired)" << std::endl;

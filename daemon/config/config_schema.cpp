@@ -14,7 +14,7 @@
 namespace handgrid::daemon {
 namespace {
 
-enum class KeyType { boolean, integer, number, text, path, vec3, choice };
+enum class KeyType { boolean, integer, number, text, path, vec3, choice, zones };
 
 struct KeySpec {
   const char* key;
@@ -154,6 +154,55 @@ const std::vector<KeySpec>& schema() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.cell_prior = n.as<double>();
        }},
+      {"recognition.enabled",
+       KeyType::boolean,
+       "true",
+       0,
+       0,
+       {},
+       "Recognise the assembly steps of both hands from the tracked positions.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.recognition_enabled = n.as<bool>();
+       }},
+      {"recognition.model",
+       KeyType::path,
+       "(installed model)",
+       0,
+       0,
+       {},
+       "Recogniser model file (handgrid train), relative to this file. Empty: "
+       "share/handgrid/tower-task.model.yaml, trained on the simulated workbench.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path& base) {
+         const auto text = n.as<std::string>();
+         c.recognition_model = text.empty() ? std::filesystem::path() : base / text;
+       }},
+      {"recognition.max_latency_s",
+       KeyType::number,
+       "0.3",
+       0.05,
+       2.0,
+       {},
+       "Longest delay from a frame to its decided actions (features and decoder lag).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.recognition_max_latency_s = n.as<double>();
+       }},
+      {"zones",
+       KeyType::zones,
+       "(the simulated workbench's)",
+       0,
+       0,
+       {},
+       "Table zones in the world frame, a list of {name, min: [x, y, z], max: [x, y, z]} with "
+       "the names the model was trained with (cube_vendor, bolt_box, tower).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.zones.clear();
+         for (const auto& z : n) {
+           c.zones.push_back(
+               {z["name"].as<std::string>(),
+                {z["min"][0].as<double>(), z["min"][1].as<double>(), z["min"][2].as<double>()},
+                {z["max"][0].as<double>(), z["max"][1].as<double>(), z["max"][2].as<double>()}});
+         }
+       }},
       {"log.hand_positions_hz",
        KeyType::number,
        "10",
@@ -184,6 +233,8 @@ const char* type_name(const KeySpec& spec) {
       return "list of 3 numbers";
     case KeyType::choice:
       return "one of";
+    case KeyType::zones:
+      return "list of zones";
   }
   return "value";
 }
@@ -244,6 +295,30 @@ std::string check_value(const KeySpec& spec, const YAML::Node& node) {
       }
       return "'" + (node.IsScalar() ? node.Scalar() : std::string("?")) + "' is not allowed (" +
              expected + ")";
+    case KeyType::zones:
+      if (!node.IsSequence()) return "not a list (" + expected + ")";
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const YAML::Node& zone = node[i];
+        const std::string which = "zone " + std::to_string(i + 1);
+        if (!zone.IsMap() || !zone["name"] || !zone["name"].IsScalar()) {
+          return which + " has no name (expected {name, min: [x, y, z], max: [x, y, z]})";
+        }
+        for (const char* corner : {"min", "max"}) {
+          const YAML::Node c = zone[corner];
+          bool numbers = c && c.IsSequence() && c.size() == 3;
+          for (std::size_t k = 0; numbers && k < 3; ++k) numbers = is_number(c[k], value);
+          if (!numbers)
+            return which + " '" + zone["name"].Scalar() + "': " + corner +
+                   " is not 3 numbers (expected [x, y, z] in metres)";
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (zone["min"][k].as<double>() > zone["max"][k].as<double>()) {
+            return which + " '" + zone["name"].Scalar() + "': min is above max on axis " +
+                   "xyz"[k] + " (expected min <= max)";
+          }
+        }
+      }
+      return "";
     case KeyType::vec3:
       if (!node.IsSequence() || node.size() != 3) return "not 3 numbers (" + expected + ")";
       for (std::size_t i = 0; i < 3; ++i) {
@@ -325,6 +400,11 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::p
       continue;
     }
     spec->store(config, node, base);
+  }
+  if (!config.recognition_model.empty() && !std::filesystem::exists(config.recognition_model)) {
+    problems.push_back({0, 0, "recognition.model",
+                        config.recognition_model.string() +
+                            " does not exist (expected a model written by handgrid train)"});
   }
   if (!config.replay_recording.empty() &&
       !std::filesystem::exists(config.replay_recording / "recording.yaml")) {

@@ -1,6 +1,8 @@
 // The daemon's configuration: typed values, filled from the schema in config_schema.cpp.
 #pragma once
 
+#include "formats/zones_file.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <cstdint>
@@ -29,6 +31,16 @@ struct DaemonConfig {
   int scale_level = 1;
   double skin_threshold = 0.4;
   double cell_prior = 0.05;
+
+  bool recognition_enabled = true;
+  std::filesystem::path recognition_model;  // empty: the model installed in share/handgrid
+  double recognition_max_latency_s = 0.3;
+  // Table zones of this workbench in the world frame; the defaults are the simulated workbench's.
+  std::vector<formats::Zone> zones{
+      {"cube_vendor", {1.08, 0.12, 0.0}, {1.38, 0.40, 0.20}},
+      {"bolt_box", {0.30, -0.04, 0.0}, {0.58, 0.20, 0.20}},
+      {"tower", {0.72, 0.06, 0.0}, {0.98, 0.32, 0.35}},
+  };
 
   double hand_positions_hz = 10.0;
 };

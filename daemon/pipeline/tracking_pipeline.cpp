@@ -13,6 +13,20 @@ namespace {
 constexpr std::size_t kFramesInFlight = 2;
 constexpr auto kPollTimeout = std::chrono::milliseconds(100);
 
+void take_decisions(const recognition::OnlineDecoding& decoded, HandRecognition& out) {
+  if (!decoded.frames.empty()) {
+    out.decided = true;
+    out.action = decoded.frames.back().action;
+    out.confidence = decoded.frames.back().confidence;
+  }
+  for (const auto& step : decoded.steps) {
+    ++out.steps_completed;
+    out.last_step = step.action;
+    // Decoded frames are frame pairs of the 60 Hz stream the model was trained on.
+    out.last_step_duration_s = static_cast<double>(step.end_frame - step.start_frame) / 60.0;
+  }
+}
+
 void copy_hand(const tracker::HandEstimate& hand, HandSnapshot& out) {
   out.valid = hand.valid;
   for (int i = 0; i < 3; ++i) {
@@ -26,10 +40,15 @@ void copy_hand(const tracker::HandEstimate& hand, HandSnapshot& out) {
 TrackingPipeline::TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras,
                                    const RigCalibration& rig,
                                    const tracker::TrackerConfig& tracker_config,
-                                   PipelineOptions options)
+                                   PipelineOptions options, RecognitionSetup recognition)
     : cameras_(std::move(cameras)),
       tracker_(rig, tracker_config, tracker::SkinModel::default_model()),
-      options_(options) {
+      options_(options),
+      recognition_(std::move(recognition)) {
+  if (recognition_.model) {
+    decoder_ = std::make_unique<recognition::OnlineWorkflowDecoder>(
+        *recognition_.model, recognition_.zones, recognition_.options);
+  }
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     queues_.push_back(std::make_unique<FrameQueue<QueuedFrame>>(kFramesInFlight));
   }
@@ -69,6 +88,23 @@ void TrackingPipeline::capture_loop(std::size_t camera) {
       return;
     }
   }
+}
+
+void TrackingPipeline::recognise(const tracker::TrackedHands& hands, PipelineSnapshot& snapshot) {
+  if (decoder_) {
+    for (auto* decoding : {&decoded_.left, &decoded_.right}) {
+      decoding->frames.clear();
+      decoding->steps.clear();
+    }
+    const auto position = [](const tracker::HandEstimate& h) {
+      return h.valid ? std::optional<cv::Vec3d>(h.position_m) : std::nullopt;
+    };
+    decoder_->push(position(hands.left), position(hands.right), decoded_);
+    take_decisions(decoded_.left, recognised_[0]);
+    take_decisions(decoded_.right, recognised_[1]);
+  }
+  snapshot.left.recognition = recognised_[0];
+  snapshot.right.recognition = recognised_[1];
 }
 
 void TrackingPipeline::tracking_loop() {
@@ -112,6 +148,7 @@ void TrackingPipeline::tracking_loop() {
       snapshot.track_us = track_us;
       copy_hand(hands.left, snapshot.left);
       copy_hand(hands.right, snapshot.right);
+      recognise(hands, snapshot);
       snapshot.capture_dropped = pairer.counters().overflow_dropped;
       for (const auto& queue : queues_) snapshot.capture_dropped += queue->dropped();
       snapshot.unpaired_dropped = pairer.counters().unpaired_dropped;

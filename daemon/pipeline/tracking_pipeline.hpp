@@ -3,6 +3,7 @@
 #pragma once
 
 #include "algorithms/geometry/camera_model.hpp"
+#include "algorithms/recognition/workflow_decoding.hpp"
 #include "algorithms/tracker/hand_tracker.hpp"
 #include "daemon/pipeline/frame_queue.hpp"
 #include "daemon/pipeline/pipeline_snapshot.hpp"
@@ -21,10 +22,18 @@ struct PipelineOptions {
   std::uint64_t max_pairs = 0;  // stop after this many pairs; 0 runs until stop()
 };
 
+// Recognition of the assembly steps from the tracked positions; absent when it is off.
+struct RecognitionSetup {
+  std::unique_ptr<const recognition::RecognitionModel> model;
+  std::vector<recognition::ZoneBox> zones;
+  recognition::OnlineDecoderOptions options;
+};
+
 class TrackingPipeline {
  public:
   TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras, const RigCalibration& rig,
-                   const tracker::TrackerConfig& tracker_config, PipelineOptions options);
+                   const tracker::TrackerConfig& tracker_config, PipelineOptions options,
+                   RecognitionSetup recognition = {});
   ~TrackingPipeline();
   TrackingPipeline(const TrackingPipeline&) = delete;
   TrackingPipeline& operator=(const TrackingPipeline&) = delete;
@@ -43,10 +52,15 @@ class TrackingPipeline {
   };
   void capture_loop(std::size_t camera);
   void tracking_loop();
+  void recognise(const tracker::TrackedHands& hands, PipelineSnapshot& snapshot);
 
   std::vector<std::unique_ptr<drivers::Camera>> cameras_;
   tracker::HandTracker tracker_;
   PipelineOptions options_;
+  RecognitionSetup recognition_;
+  std::unique_ptr<recognition::OnlineWorkflowDecoder> decoder_;
+  recognition::OnlineWorkflowOutput decoded_;  // reused every frame: cleared, never shrunk
+  HandRecognition recognised_[2];              // left, right: what the decoder last decided
   // One queue per camera, so that one camera running ahead can never crowd out the other's frames.
   std::vector<std::unique_ptr<FrameQueue<QueuedFrame>>> queues_;
   SnapshotBuffer<PipelineSnapshot> snapshots_;

@@ -66,6 +66,25 @@ TEST(DaemonConfig, ReportsEveryProblemWithItsPosition) {
       << message;
 }
 
+TEST(DaemonConfig, ReadsZonesAndRejectsBrokenOnes) {
+  const DaemonConfig config = parse_config(
+      "zones:\n  - {name: tower, min: [0.7, 0.1, 0], max: [1.0, 0.3, 0.3]}\n", "z.yaml");
+  ASSERT_EQ(config.zones.size(), 1u);
+  EXPECT_EQ(config.zones[0].name, "tower");
+  EXPECT_EQ(config.zones[0].max_m, cv::Vec3d(1.0, 0.3, 0.3));
+  EXPECT_EQ(config.zones[0].min_m, cv::Vec3d(0.7, 0.1, 0.0));
+
+  std::string message =
+      problems_of("zones:\n  - {name: tower, min: [0.7, 0.1, 0], max: [0.5, 0.3, 0.3]}\n");
+  EXPECT_NE(message.find("site/handgrid.yaml:2:3: zones: zone 1 'tower': min is above max on "
+                         "axis x (expected min <= max)"),
+            std::string::npos)
+      << message;
+  message = problems_of("zones:\n  - {name: tower, min: [0.7, 0.1], max: [1, 1, 1]}\n");
+  EXPECT_NE(message.find("zones: zone 1 'tower': min is not 3 numbers"), std::string::npos)
+      << message;
+}
+
 TEST(DaemonConfig, YamlSyntaxErrorNamesTheLine) {
   const std::string message = problems_of("grid:\n  step_m: [0.05\ntracker: {\n");
   EXPECT_NE(message.find("site/handgrid.yaml:"), std::string::npos) << message;
