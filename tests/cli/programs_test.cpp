@@ -116,6 +116,10 @@ TEST(Programs, DaemonTracksBothHandsOfTheReplay) {
   // At least one live line shows both hands with numbers.
   const std::regex both_hands(R"(left=\( *[0-9.-]+ +[0-9.-]+ +[0-9.-]+\) right=\( *[0-9.-]+)");
   EXPECT_TRUE(std::regex_search(r.output, both_hands)) << r.output;
+  // Once the decoder's latency has passed, each line names the recognised action of both hands.
+  const std::regex actions(R"(left=\([^)]*\) (idle|reach_bolt|grasp_bolt|retract_bolt|assemble) +)"
+                           R"(right=\([^)]*\) (idle|reach_\w+|grasp_\w+|retract_\w+|assemble))");
+  EXPECT_TRUE(std::regex_search(r.output, actions)) << r.output;
 }
 
 TEST(Programs, DaemonStopsCleanlyOnSigint) {
