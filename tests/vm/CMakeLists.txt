@@ -26,7 +26,12 @@ handgrid_add_vm_test(handgrid_vm_can_tests SOURCES can_raw_socket_test.cpp)
 handgrid_add_vm_test(handgrid_vm_gpio_tests SOURCES gpio_line_test.cpp gpio_sim_pin.cpp
   LIBS PkgConfig::LIBGPIOD)
 handgrid_add_vm_test(handgrid_vm_v4l2_tests
-  SOURCES vivid_capture_test.cpp loopback_capture_test.cpp v4l2_device.cpp)
+  SOURCES vivid_capture_test.cpp loopback_capture_test.cpp recording_loopback_test.cpp
+          recording_feeder.cpp v4l2_device.cpp
+  LIBS handgrid_formats opencv_imgproc)
+# The simulated recording the loopback camera plays: the one tests/cli's fixture renders.
+target_compile_definitions(handgrid_vm_v4l2_tests PRIVATE
+  HANDGRID_VM_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording")
 
 add_test(NAME vm.image
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-image.sh --cache ${vm_cache})
@@ -38,5 +43,6 @@ add_test(NAME vm.suite
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-vm.sh --cache ${vm_cache} --results ${vm_results}
           --timeout 240 ${vm_binaries})
 set_tests_properties(vm.suite PROPERTIES
-  LABELS vm FIXTURES_REQUIRED handgrid_vm_image FIXTURES_SETUP handgrid_vm_suite
+  LABELS vm FIXTURES_REQUIRED "handgrid_vm_image;programs_recording"
+  FIXTURES_SETUP handgrid_vm_suite
   TIMEOUT 300 PROCESSORS 2)

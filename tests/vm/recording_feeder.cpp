@@ -1,0 +1,61 @@
+// BGR recording frames to YUYV, and the paced writer.
+#include "tests/vm/recording_feeder.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <unistd.h>
+#include <chrono>
+
+namespace handgrid::vm {
+
+std::vector<std::vector<unsigned char>> recording_as_yuyv(const formats::RecordingReader& recording,
+                                                          std::size_t camera, int width,
+                                                          int height) {
+  std::vector<std::vector<unsigned char>> frames;
+  for (const auto& stamp : recording.frames()) {
+    cv::Mat scaled, yuv;
+    cv::resize(recording.read_image(camera, stamp.frame), scaled, cv::Size(width, height), 0, 0,
+               cv::INTER_AREA);
+    cv::cvtColor(scaled, yuv, cv::COLOR_BGR2YUV);
+    std::vector<unsigned char> packed(static_cast<std::size_t>(width) * height * 2);
+    unsigned char* out = packed.data();
+    for (int y = 0; y < height; ++y) {
+      const cv::Vec3b* row = yuv.ptr<cv::Vec3b>(y);
+      // Each pixel pair shares one U and one V sample: their mean.
+      for (int x = 0; x < width; x += 2) {
+        *out++ = row[x][0];
+        *out++ = static_cast<unsigned char>((row[x][1] + row[x + 1][1] + 1) / 2);
+        *out++ = row[x + 1][0];
+        *out++ = static_cast<unsigned char>((row[x][2] + row[x + 1][2] + 1) / 2);
+      }
+    }
+    frames.push_back(std::move(packed));
+  }
+  return frames;
+}
+
+RecordingFeeder::RecordingFeeder(int fd, const std::vector<std::vector<unsigned char>>& frames,
+                                 int fps)
+    : fd_(fd), frames_(frames), fps_(fps), thread_([this] { run(); }) {}
+
+RecordingFeeder::~RecordingFeeder() {
+  stop_ = true;
+  thread_.join();
+}
+
+void RecordingFeeder::run() {
+  const auto period = std::chrono::microseconds(1'000'000 / fps_);
+  auto due = std::chrono::steady_clock::now();
+  for (const auto& frame : frames_) {
+    if (stop_) return;
+    if (::write(fd_, frame.data(), frame.size()) != static_cast<ssize_t>(frame.size())) {
+      failed_ = true;
+      return;
+    }
+    ++written_;
+    due += period;
+    std::this_thread::sleep_until(due);
+  }
+}
+
+}  // namespace handgrid::vm
