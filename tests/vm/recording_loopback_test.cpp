@@ -59,15 +59,8 @@ TEST(RecordingLoopback, CapturedFramesAreTheRecordingsFramesInOrder) {
   ASSERT_TRUE(capture.valid()) << std::strerror(errno);
   MappedBuffers buffers(capture.get(), V4L2_BUF_TYPE_VIDEO_CAPTURE, 2);
   ASSERT_FALSE(buffers.empty()) << "VIDIOC_REQBUFS or mmap failed: " << std::strerror(errno);
-  for (unsigned i = 0; i < buffers.size(); ++i) {
-    v4l2_buffer buf{};
-    buf.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-    buf.memory = V4L2_MEMORY_MMAP;
-    buf.index = i;
-    ASSERT_EQ(xioctl(capture.get(), VIDIOC_QBUF, &buf), 0);
-  }
-  int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  ASSERT_EQ(xioctl(capture.get(), VIDIOC_STREAMON, &type), 0) << std::strerror(errno);
+  ASSERT_TRUE(start_capture(capture.get(), buffers))
+      << "VIDIOC_QBUF or STREAMON: " << std::strerror(errno);
 
   long previous = -1;
   for (int n = 0; n < kFramesToCapture; ++n) {
@@ -84,6 +77,7 @@ TEST(RecordingLoopback, CapturedFramesAreTheRecordingsFramesInOrder) {
     previous = static_cast<long>(found->second);
     ASSERT_EQ(xioctl(capture.get(), VIDIOC_QBUF, &buf), 0);
   }
+  int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   EXPECT_EQ(xioctl(capture.get(), VIDIOC_STREAMOFF, &type), 0);
   EXPECT_FALSE(feeder.failed());
 }

@@ -66,4 +66,16 @@ void MappedBuffers::unmap_all() {
   buffers_.clear();
 }
 
+bool start_capture(int fd, const MappedBuffers& buffers) {
+  for (unsigned i = 0; i < buffers.size(); ++i) {
+    v4l2_buffer buf{};
+    buf.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+    buf.memory = V4L2_MEMORY_MMAP;
+    buf.index = i;
+    if (xioctl(fd, VIDIOC_QBUF, &buf) != 0) return false;
+  }
+  int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  return xioctl(fd, VIDIOC_STREAMON, &type) == 0;
+}
+
 }  // namespace handgrid::vm

@@ -42,4 +42,7 @@ class MappedBuffers {
   std::vector<Buffer> buffers_;
 };
 
+// Queues every mapped capture buffer and starts streaming; false (errno set) on failure.
+bool start_capture(int fd, const MappedBuffers& buffers);
+
 }  // namespace handgrid::vm

@@ -51,15 +51,8 @@ TEST(VividCapture, MmapStreamingDeliversWholeFramesInOrderWithMonotonicTimes) {
 
   MappedBuffers buffers(fd.get(), V4L2_BUF_TYPE_VIDEO_CAPTURE, 4);
   ASSERT_GE(buffers.size(), 2u) << "VIDIOC_REQBUFS or mmap failed: " << std::strerror(errno);
-  for (unsigned i = 0; i < buffers.size(); ++i) {
-    v4l2_buffer buf{};
-    buf.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-    buf.memory = V4L2_MEMORY_MMAP;
-    buf.index = i;
-    ASSERT_EQ(xioctl(fd.get(), VIDIOC_QBUF, &buf), 0);
-  }
-  int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  ASSERT_EQ(xioctl(fd.get(), VIDIOC_STREAMON, &type), 0) << std::strerror(errno);
+  ASSERT_TRUE(start_capture(fd.get(), buffers))
+      << "VIDIOC_QBUF or STREAMON: " << std::strerror(errno);
 
   std::int64_t previous_sequence = -1;
   std::int64_t previous_t_us = -1;
@@ -89,6 +82,7 @@ TEST(VividCapture, MmapStreamingDeliversWholeFramesInOrderWithMonotonicTimes) {
 
     ASSERT_EQ(xioctl(fd.get(), VIDIOC_QBUF, &buf), 0);
   }
+  int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   EXPECT_EQ(xioctl(fd.get(), VIDIOC_STREAMOFF, &type), 0);
 }
 
