@@ -14,6 +14,22 @@ int skin_pixel_count(const cv::Mat& mask_integral, const ScreenRectangle& r) {
   return sum / 255;
 }
 
+void compute_mask_integrals(const ScreenRectangles& rectangles, const std::vector<cv::Mat>& masks,
+                            std::vector<cv::Mat>& integrals) {
+  if (static_cast<int>(masks.size()) != rectangles.camera_count()) {
+    throw std::invalid_argument("occupancy likelihood: need one mask per camera");
+  }
+  integrals.resize(masks.size());
+  for (std::size_t c = 0; c < masks.size(); ++c) {
+    if (masks[c].type() != CV_8UC1 || masks[c].size() != rectangles.image_size_px()) {
+      throw std::invalid_argument(
+          "occupancy likelihood: mask size or type does not match the "
+          "screen rectangles' scale level");
+    }
+    cv::integral(masks[c], integrals[c], CV_32S);
+  }
+}
+
 OccupancyLikelihood::OccupancyLikelihood(int min_cameras_seeing)
     : min_cameras_seeing_(min_cameras_seeing) {
   if (min_cameras_seeing < 1) throw std::invalid_argument("min_cameras_seeing must be >= 1");
@@ -23,18 +39,7 @@ void OccupancyLikelihood::compute(const ScreenRectangles& rectangles,
                                   const std::vector<cv::Mat>& masks,
                                   std::vector<float>& likelihood) {
   const int cameras = rectangles.camera_count();
-  if (static_cast<int>(masks.size()) != cameras) {
-    throw std::invalid_argument("occupancy likelihood: need one mask per camera");
-  }
-  integrals_.resize(masks.size());
-  for (int c = 0; c < cameras; ++c) {
-    if (masks[c].type() != CV_8UC1 || masks[c].size() != rectangles.image_size_px()) {
-      throw std::invalid_argument(
-          "occupancy likelihood: mask size or type does not match the "
-          "screen rectangles' scale level");
-    }
-    cv::integral(masks[c], integrals_[c], CV_32S);
-  }
+  compute_mask_integrals(rectangles, masks, integrals_);
   const int needed = std::min(min_cameras_seeing_, cameras);
   likelihood.resize(static_cast<std::size_t>(rectangles.cell_count()));
   for (int cell = 0; cell < rectangles.cell_count(); ++cell) {

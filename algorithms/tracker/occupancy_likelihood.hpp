@@ -12,6 +12,11 @@ namespace handgrid::tracker {
 // Skin pixels inside a rectangle, from the CV_32S integral image (cv::integral) of a 0/255 mask.
 int skin_pixel_count(const cv::Mat& mask_integral, const ScreenRectangle& rectangle);
 
+// Checks one CV_8U mask per camera at the rectangles' scale level and fills `integrals` with
+// their CV_32S integral images, reusing its buffers; the float and the Q16 likelihood share it.
+void compute_mask_integrals(const ScreenRectangles& rectangles, const std::vector<cv::Mat>& masks,
+                            std::vector<cv::Mat>& integrals);
+
 class OccupancyLikelihood {
  public:
   // A cell's likelihood is the product, over the cameras that see it, of the skin fraction of its

@@ -3,6 +3,8 @@
 // product of two Q16 values is rounded back to Q16, so each factor is off by at most 2^-17.
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
 
+#include "algorithms/tracker/occupancy_likelihood.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -35,18 +37,7 @@ void OccupancyLikelihoodQ16::compute(const ScreenRectangles& rectangles,
                                      const std::vector<cv::Mat>& masks,
                                      std::vector<LikelihoodQ16>& likelihood_q16) {
   const int cameras = rectangles.camera_count();
-  if (static_cast<int>(masks.size()) != cameras) {
-    throw std::invalid_argument("occupancy likelihood: need one mask per camera");
-  }
-  integrals_.resize(masks.size());
-  for (int c = 0; c < cameras; ++c) {
-    if (masks[c].type() != CV_8UC1 || masks[c].size() != rectangles.image_size_px()) {
-      throw std::invalid_argument(
-          "occupancy likelihood: mask size or type does not match the "
-          "screen rectangles' scale level");
-    }
-    cv::integral(masks[c], integrals_[c], CV_32S);
-  }
+  compute_mask_integrals(rectangles, masks, integrals_);
   if (reciprocals_of_ != &rectangles) build_reciprocals(rectangles);
   const int needed = std::min(min_cameras_seeing_, cameras);
   likelihood_q16.resize(static_cast<std::size_t>(rectangles.cell_count()));

@@ -26,15 +26,6 @@ namespace {
 
 constexpr std::int64_t kFrame_us = 16667;
 
-std::vector<cv::Mat> render(const RigCalibration& rig, const std::vector<cv::Vec3d>& hands_m) {
-  std::vector<cv::Mat> images;
-  for (const CameraCalibration& camera : rig.cameras) {
-    images.push_back(
-        test::render_cubes(camera, {rig.image_width, rig.image_height}, hands_m, 0.05));
-  }
-  return images;
-}
-
 TEST(TrackerAllocation, NoHeapAllocationPerFramePairAfterWarmUp) {
   const RigCalibration rig = test::front_and_side_rig();
   TrackerConfig config;
@@ -42,8 +33,10 @@ TEST(TrackerAllocation, NoHeapAllocationPerFramePairAfterWarmUp) {
   HandTracker tracker(rig, config, SkinModel::default_model());
   // Two frame sets alternate, so the hands move and both tracks run through split, refinement
   // and filtering every frame.
-  const std::vector<cv::Mat> a = render(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}});
-  const std::vector<cv::Mat> b = render(rig, {{0.63, 0.05, 0.07}, {1.07, 0.20, 0.14}});
+  const std::vector<cv::Mat> a =
+      test::render_rig_cubes(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}});
+  const std::vector<cv::Mat> b =
+      test::render_rig_cubes(rig, {{0.63, 0.05, 0.07}, {1.07, 0.20, 0.14}});
   std::int64_t t_us = 0;
   for (int k = 0; k < 10; ++k, t_us += kFrame_us) tracker.update(k % 2 ? b : a, t_us);
   const long before = allocations.load();

@@ -19,15 +19,6 @@ TrackerConfig cube_config() {
   return config;
 }
 
-std::vector<cv::Mat> render(const RigCalibration& rig, const std::vector<cv::Vec3d>& hands_m) {
-  std::vector<cv::Mat> images;
-  for (const CameraCalibration& camera : rig.cameras) {
-    images.push_back(
-        test::render_cubes(camera, {rig.image_width, rig.image_height}, hands_m, 0.05));
-  }
-  return images;
-}
-
 void expect_hand(const HandEstimate& hand, const cv::Vec3d& truth_m) {
   ASSERT_TRUE(hand.valid);
   EXPECT_LT(cv::norm(hand.position_m - truth_m), 0.02)
@@ -39,7 +30,7 @@ TEST(TrackerEndToEnd, TwoStaticHandsWithinTwoCentimetres) {
   const RigCalibration rig = test::front_and_side_rig();
   HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   const std::vector<cv::Vec3d> truth{{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}};
-  const std::vector<cv::Mat> frames = render(rig, truth);
+  const std::vector<cv::Mat> frames = test::render_rig_cubes(rig, truth);
   TrackedHands hands;
   for (int k = 0; k < 5; ++k) hands = tracker.update(frames, k * kFrame_us);
   expect_hand(hands.left, truth[0]);
@@ -56,7 +47,7 @@ TEST(TrackerEndToEnd, MovingHandsKeepTheirNames) {
     const double t_s = k * kFrame_us * 1e-6;
     const std::vector<cv::Vec3d> truth{{0.55 + 0.3 * t_s, 0.0 + 0.1 * t_s, 0.06},
                                        {1.15 - 0.3 * t_s, 0.25 - 0.05 * t_s, 0.16}};
-    const TrackedHands hands = tracker.update(render(rig, truth), k * kFrame_us);
+    const TrackedHands hands = tracker.update(test::render_rig_cubes(rig, truth), k * kFrame_us);
     if (k < 5) continue;
     expect_hand(hands.left, truth[0]);
     expect_hand(hands.right, truth[1]);
@@ -67,7 +58,8 @@ TEST(TrackerEndToEnd, EmptySceneHasNoHands) {
   const RigCalibration rig = test::front_and_side_rig();
   HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   TrackedHands hands;
-  for (int k = 0; k < 5; ++k) hands = tracker.update(render(rig, {}), k * kFrame_us);
+  for (int k = 0; k < 5; ++k)
+    hands = tracker.update(test::render_rig_cubes(rig, {}), k * kFrame_us);
   EXPECT_FALSE(hands.left.valid);
   EXPECT_FALSE(hands.right.valid);
 }
@@ -83,7 +75,8 @@ TEST(TrackerEndToEnd, RejectsWrongFrameSet) {
 TEST(TrackerEndToEnd, FramePairTimeIsReported) {
   const RigCalibration rig = test::front_and_side_rig();
   HandTracker tracker(rig, cube_config(), SkinModel::default_model());
-  const std::vector<cv::Mat> frames = render(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}});
+  const std::vector<cv::Mat> frames =
+      test::render_rig_cubes(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}});
   const int pairs = 300;
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < pairs; ++k) tracker.update(frames, k * kFrame_us);

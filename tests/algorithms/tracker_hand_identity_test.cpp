@@ -10,15 +10,6 @@ namespace {
 
 constexpr std::int64_t kFrame_us = 16667;
 
-std::vector<cv::Mat> render(const RigCalibration& rig, const std::vector<cv::Vec3d>& hands_m) {
-  std::vector<cv::Mat> images;
-  for (const CameraCalibration& camera : rig.cameras) {
-    images.push_back(
-        test::render_cubes(camera, {rig.image_width, rig.image_height}, hands_m, 0.05));
-  }
-  return images;
-}
-
 // The synthetic cube's centre is its truth, so no skin-to-palm offset applies.
 TrackerConfig cube_config() {
   TrackerConfig config;
@@ -32,10 +23,10 @@ TEST(TrackerIdentity, AHandThatLeftDoesNotComeBackOnTheOtherHand) {
   const cv::Vec3d left_m{0.62, 0.04, 0.07}, right_m{1.08, 0.21, 0.14};
   std::int64_t t_us = 0;
   for (int k = 0; k < 10; ++k, t_us += kFrame_us)
-    tracker.update(render(rig, {left_m, right_m}), t_us);
+    tracker.update(test::render_rig_cubes(rig, {left_m, right_m}), t_us);
   // One second with the right hand alone: twice the loss timeout.
   for (int k = 0; k < 60; ++k, t_us += kFrame_us) {
-    const TrackedHands hands = tracker.update(render(rig, {right_m}), t_us);
+    const TrackedHands hands = tracker.update(test::render_rig_cubes(rig, {right_m}), t_us);
     if (k < 40) continue;
     EXPECT_FALSE(hands.left.valid) << "frame " << k << " left at " << hands.left.position_m;
     ASSERT_TRUE(hands.right.valid);
@@ -51,7 +42,8 @@ TEST(TrackerIdentity, HandsSixCentimetresApartStayTwo) {
     const double approach = std::min(1.0, k / 60.0);
     const cv::Vec3d left_m{0.70 + 0.12 * approach, 0.15, 0.06};
     const cv::Vec3d right_m{1.00 - 0.12 * approach, 0.15, 0.06};
-    const TrackedHands hands = tracker.update(render(rig, {left_m, right_m}), k * kFrame_us);
+    const TrackedHands hands =
+        tracker.update(test::render_rig_cubes(rig, {left_m, right_m}), k * kFrame_us);
     if (k < 70) continue;
     ASSERT_TRUE(hands.left.valid);
     ASSERT_TRUE(hands.right.valid);

@@ -53,4 +53,13 @@ cv::Mat render_cubes(const CameraCalibration& camera, cv::Size image_px,
   return image;
 }
 
+std::vector<cv::Mat> render_rig_cubes(const RigCalibration& rig,
+                                      const std::vector<cv::Vec3d>& hands_m) {
+  std::vector<cv::Mat> images;
+  for (const CameraCalibration& camera : rig.cameras) {
+    images.push_back(render_cubes(camera, {rig.image_width, rig.image_height}, hands_m, 0.05));
+  }
+  return images;
+}
+
 }  // namespace handgrid::tracker::test

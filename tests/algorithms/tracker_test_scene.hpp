@@ -23,6 +23,10 @@ RigCalibration front_and_side_rig();
 cv::Mat render_cubes(const CameraCalibration& camera, cv::Size image_px,
                      const std::vector<cv::Vec3d>& cubes_m, double cube_m);
 
+// One frame per camera of `rig`, hand cubes of side 0.05 m at `hands_m`.
+std::vector<cv::Mat> render_rig_cubes(const RigCalibration& rig,
+                                      const std::vector<cv::Vec3d>& hands_m);
+
 inline const cv::Vec3b kSkinBgr{120, 160, 210};  // RGB (210, 160, 120), a medium skin tone
 
 }  // namespace handgrid::tracker::test
