@@ -1,8 +1,13 @@
 # handgridd: configuration, threads and wiring. Thin: the work is in algorithms/ and drivers/.
 add_library(handgrid_daemon
   config/config_schema.cpp
+  console/command_interpreter.cpp
+  console/console_session.cpp
+  console/line_editor.cpp
   daemon_setup.cpp
+  health/health_monitor.cpp
   pipeline/tracking_pipeline.cpp
+  systemd/service_notifier.cpp
 )
 handgrid_target_defaults(handgrid_daemon)
 target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_tracker

@@ -4,8 +4,10 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/daemon_setup.hpp"
 #include "daemon/pipeline/tracking_pipeline.hpp"
+#include "daemon/systemd/service_notifier.hpp"
 #include "formats/format_error.hpp"
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -95,21 +97,36 @@ int run(const std::vector<std::string>& args) {
   std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
             << "handgridd: tracking; Ctrl-C stops" << std::endl;
   pipeline.pipeline->start();
+  // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units
+  // that wait for us only then.
+  handgrid::daemon::ServiceNotifier systemd;
+  systemd.ready();
+  systemd.status("tracking: " + pipeline.description);
 
   const double print_hz = config.hand_positions_hz;
   const long period_ns = print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L;
   const timespec wait{period_ns / 1'000'000'000L, period_ns % 1'000'000'000L};
   PipelineSnapshot printed;
+  std::uint64_t watched_pairs = 0;
   int signal_number = 0;
   while (!pipeline.pipeline->finished()) {
     signal_number = sigtimedwait(&stop_signals, nullptr, &wait);
     if (signal_number > 0) break;
     const PipelineSnapshot& snapshot = pipeline.pipeline->snapshot();
+    // The watchdog is fed only while the frame loop moves on: a stalled loop stops the
+    // WATCHDOG=1 messages and systemd restarts the service.
+    if (snapshot.pairs_processed != watched_pairs) {
+      watched_pairs = snapshot.pairs_processed;
+      systemd.watchdog(std::chrono::duration_cast<std::chrono::microseconds>(
+                           std::chrono::steady_clock::now().time_since_epoch())
+                           .count());
+    }
     if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed) {
       print_snapshot(snapshot, printed);
       printed = snapshot;
     }
   }
+  systemd.stopping();
   pipeline.pipeline->stop();
   const PipelineSnapshot& last = pipeline.pipeline->snapshot();
   if (print_hz > 0 && last.pairs_processed != printed.pairs_processed) {
