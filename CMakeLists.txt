@@ -45,6 +45,8 @@ function(handgrid_target_defaults target)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 
+include(packaging/system_install.cmake)
+
 add_subdirectory(base)
 add_subdirectory(algorithms)
 add_subdirectory(formats)
@@ -55,6 +57,8 @@ add_subdirectory(cli)
 add_subdirectory(config)
 add_subdirectory(board)
 add_subdirectory(systemd)
+add_subdirectory(tools)
+add_subdirectory(packaging)
 
 if(HANDGRID_BUILD_TESTS)
   enable_testing()

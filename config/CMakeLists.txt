@@ -1,2 +1,2 @@
-# The default configuration, installed where handgridd looks for it.
-install(FILES handgrid.yaml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/handgrid)
+# The default configuration, installed where handgridd looks for it (/etc/handgrid for /usr).
+handgrid_install_system_files(config handgrid.yaml)

@@ -2,6 +2,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests that start our programs find them in HANDGRID_BIN_DIR. In a cross build that is a folder
+# of wrappers running each program under the emulator, so the same tests run on the host.
+if(CMAKE_CROSSCOMPILING)
+  set(HANDGRID_TEST_BIN_DIR ${PROJECT_BINARY_DIR}/emulated-bin)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "\" \"" emulator_words)
+  foreach(program handgrid handgridd)
+    file(GENERATE OUTPUT ${HANDGRID_TEST_BIN_DIR}/${program}
+         CONTENT "#!/bin/sh\nexec \"${emulator_words}\" \"$<TARGET_FILE:${program}>\" \"$@\"\n"
+         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                          WORLD_READ WORLD_EXECUTE)
+  endforeach()
+else()
+  set(HANDGRID_TEST_BIN_DIR ${PROJECT_BINARY_DIR}/bin)
+endif()
+
 # handgrid_add_test(NAME SOURCES ... LIBS ... [PROPERTIES ...]); PROPERTIES are CTest test
 # properties given to every test case of the executable.
 function(handgrid_add_test name)
@@ -11,7 +26,8 @@ function(handgrid_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     HANDGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HANDGRID_BUILD_DIR="${PROJECT_BINARY_DIR}")
+    HANDGRID_BUILD_DIR="${PROJECT_BINARY_DIR}"
+    HANDGRID_BIN_DIR="${HANDGRID_TEST_BIN_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
@@ -24,5 +40,9 @@ add_subdirectory(cli)
 add_subdirectory(tracking)
 add_subdirectory(recognition)
 add_subdirectory(tree)
+add_subdirectory(packaging)
 add_subdirectory(fuzz)
-add_subdirectory(vm)
+# The test VM boots the host's x86-64 kernel; a cross build's binaries cannot run in it.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(vm)
+endif()

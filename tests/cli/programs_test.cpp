@@ -16,7 +16,7 @@ namespace {
 
 namespace formats = handgrid::formats;
 
-const std::filesystem::path kBin = std::filesystem::path(HANDGRID_BUILD_DIR) / "bin";
+const std::filesystem::path kBin = HANDGRID_BIN_DIR;
 
 struct ProgramRun {
   int exit_code = -1;

@@ -17,7 +17,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kBin = fs::path(HANDGRID_BUILD_DIR) / "bin";
+const fs::path kBin = HANDGRID_BIN_DIR;
 
 struct ToolRun {
   int exit_code = -1;
