@@ -7,6 +7,10 @@ add_library(handgrid_tracker STATIC
   skin_model.cpp
   occupancy_likelihood.cpp
   skin_lookup.cpp
+  image_format.cpp
+  halved_skin_rows.cpp
+  halved_skin_rows_scalar.cpp
+  halved_skin_lookup.cpp
   integer_kernels.cpp
   occupancy_likelihood_q16.cpp
   hand_candidates.cpp

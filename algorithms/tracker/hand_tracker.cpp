@@ -45,15 +45,26 @@ HandTracker::HandTracker(const RigCalibration& rig, const TrackerConfig& config,
       scaled_(rig.cameras.size()),
       hsv_(rig.cameras.size()),
       masks_(rig.cameras.size()),
+      bgr_(rig.cameras.size()),
       halvings_(rig.cameras.size(),
                 std::vector<cv::Mat>(static_cast<std::size_t>(std::max(0, config.scale_level)))) {
   if (rig.cameras.empty()) throw std::invalid_argument("hand tracker: the rig has no cameras");
-  if (config.fixed_point) skin_lookup_.emplace(skin_, config.skin_threshold);
+  if (config.fixed_point) {
+    skin_lookup_.emplace(skin_, config.skin_threshold);
+    halved_skin_lookup_.emplace(*skin_lookup_);
+  }
   likelihood_.reserve(static_cast<std::size_t>(config.grid.cell_count()));
   likelihood_q16_.reserve(static_cast<std::size_t>(config.grid.cell_count()));
 }
 
-void HandTracker::segment(const cv::Mat& image, std::size_t camera) {
+void HandTracker::segment(const cv::Mat& image, ImageFormat format, std::size_t camera) {
+  // Native formats go straight to the mask in the integer path at level 1; otherwise via BGR.
+  if (format != ImageFormat::bgr &&
+      (!skin_lookup_ || halvings_[camera].size() != 1 || image.rows % 2 != 0)) {
+    convert_to_bgr(image, format, bgr_[camera]);
+    segment(bgr_[camera], ImageFormat::bgr, camera);
+    return;
+  }
   if (!skin_lookup_) {
     downsample(image, config_.scale_level, scaled_[camera]);
     cv::cvtColor(scaled_[camera], hsv_[camera], cv::COLOR_BGR2HSV);
@@ -61,14 +72,20 @@ void HandTracker::segment(const cv::Mat& image, std::size_t camera) {
     return;
   }
   // Integer halvings while the size is even (always for the calibrated 640x480 at the default
-  // levels); an odd size falls back to the area resize, which gives the same pixels.
+  // levels), the last one fused with the colour lookup; an odd size falls back to the area
+  // resize, which gives the same pixels.
   const cv::Mat* level = &image;
   std::vector<cv::Mat>& halvings = halvings_[camera];
   for (std::size_t k = 0; k < halvings.size(); ++k) {
-    if (level->cols % 2 != 0 || level->rows % 2 != 0) {
+    const cv::Size size = picture_size(*level, format);
+    if (size.width % 2 != 0 || size.height % 2 != 0) {
       downsample(image, config_.scale_level, halvings.back());
       level = &halvings.back();
       break;
+    }
+    if (k + 1 == halvings.size()) {
+      halved_skin_lookup_->mask_half(*level, format, masks_[camera]);
+      return;
     }
     halve_bgr(*level, halvings[k]);
     level = &halvings[k];
@@ -123,19 +140,24 @@ void HandTracker::suppress_duplicate_start(HandObservation& hand, const HandTrac
 }
 
 TrackedHands HandTracker::update(const std::vector<cv::Mat>& bgr_images, std::int64_t t_us) {
-  if (bgr_images.size() != rig_.cameras.size()) {
-    throw std::invalid_argument("hand tracker: got " + std::to_string(bgr_images.size()) +
+  return update(bgr_images, ImageFormat::bgr, t_us);
+}
+
+TrackedHands HandTracker::update(const std::vector<cv::Mat>& images, ImageFormat format,
+                                 std::int64_t t_us) {
+  if (images.size() != rig_.cameras.size()) {
+    throw std::invalid_argument("hand tracker: got " + std::to_string(images.size()) +
                                 " images for " + std::to_string(rig_.cameras.size()) + " cameras");
   }
   const cv::Size calibrated(rig_.image_width, rig_.image_height);
-  for (std::size_t c = 0; c < bgr_images.size(); ++c) {
-    const cv::Mat& image = bgr_images[c];
-    if (image.type() != CV_8UC3 || image.size() != calibrated) {
+  for (std::size_t c = 0; c < images.size(); ++c) {
+    const cv::Mat& image = images[c];
+    if (!has_layout(image, format) || picture_size(image, format) != calibrated) {
       throw std::invalid_argument("hand tracker: image of camera " + std::to_string(c) +
                                   " is not a " + std::to_string(calibrated.width) + "x" +
-                                  std::to_string(calibrated.height) + " BGR image");
+                                  std::to_string(calibrated.height) + " image of its format");
     }
-    segment(image, c);
+    segment(image, format, c);
   }
   if (skin_lookup_) {
     occupancy_q16_.compute(rectangles_, masks_, likelihood_q16_);

@@ -4,8 +4,10 @@
 
 #include "algorithms/geometry/camera_model.hpp"
 #include "algorithms/tracker/grid_spec.hpp"
+#include "algorithms/tracker/halved_skin_lookup.hpp"
 #include "algorithms/tracker/hand_candidates.hpp"
 #include "algorithms/tracker/hand_track.hpp"
+#include "algorithms/tracker/image_format.hpp"
 #include "algorithms/tracker/occupancy_likelihood.hpp"
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
 #include "algorithms/tracker/screen_rectangles.hpp"
@@ -65,6 +67,8 @@ class HandTracker {
   // One CV_8UC3 BGR image per camera, in calibration order, of the calibrated size; t_us is the
   // capture time (monotonic). Throws std::invalid_argument on a mismatching frame set.
   TrackedHands update(const std::vector<cv::Mat>& bgr_images, std::int64_t t_us);
+  // The same for images in a camera's native format (all cameras alike).
+  TrackedHands update(const std::vector<cv::Mat>& images, ImageFormat format, std::int64_t t_us);
 
   // Last frame's grid likelihoods (GridSpec cell order), for the console and annotations.
   const std::vector<float>& cell_likelihood() const { return likelihood_; }
@@ -76,7 +80,7 @@ class HandTracker {
   const TrackerConfig& config() const { return config_; }
 
  private:
-  void segment(const cv::Mat& image, std::size_t camera);
+  void segment(const cv::Mat& image, ImageFormat format, std::size_t camera);
   const std::vector<cv::Mat>& mask_integrals() const;
   void refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
               const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m);
@@ -90,12 +94,13 @@ class HandTracker {
   ScreenRectangles rectangles_;
   OccupancyLikelihood occupancy_;
   OccupancyLikelihoodQ16 occupancy_q16_;
-  std::optional<SkinLookup> skin_lookup_;  // fixed point only
+  std::optional<SkinLookup> skin_lookup_;               // fixed point only
+  std::optional<HalvedSkinLookup> halved_skin_lookup_;  // fixed point only
   HandCandidates candidates_;
   SubCellRefinement refinement_;
   HandTrack left_, right_;
 
-  std::vector<cv::Mat> scaled_, hsv_, masks_;
+  std::vector<cv::Mat> scaled_, hsv_, masks_, bgr_;
   std::vector<std::vector<cv::Mat>> halvings_;  // per camera, the integer scale-space levels
   std::vector<float> likelihood_;
   std::vector<LikelihoodQ16> likelihood_q16_;

@@ -4,6 +4,7 @@
 #include "tests/algorithms/tracker_test_scene.hpp"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <atomic>
 #include <cstdlib>
@@ -47,6 +48,28 @@ TEST(TrackerAllocation, NoHeapAllocationPerFramePairAfterWarmUp) {
   EXPECT_TRUE(hands.left.valid);
   EXPECT_TRUE(hands.right.valid);
   EXPECT_EQ(during, 0);
+}
+
+TEST(TrackerAllocation, NativeFormatsAllocateNothingAfterWarmUp) {
+  const RigCalibration rig = test::front_and_side_rig();
+  TrackerConfig config;
+  config.fixed_point = true;
+  HandTracker tracker(rig, config, SkinModel::default_model());
+  std::vector<cv::Mat> i420;
+  for (const cv::Mat& bgr : test::render_rig_cubes(rig, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}})) {
+    i420.emplace_back();
+    cv::cvtColor(bgr, i420.back(), cv::COLOR_BGR2YUV_I420);
+  }
+  std::int64_t t_us = 0;
+  for (int k = 0; k < 10; ++k, t_us += kFrame_us) tracker.update(i420, ImageFormat::i420, t_us);
+  const long before = allocations.load();
+  TrackedHands hands;
+  for (int k = 0; k < 20; ++k, t_us += kFrame_us) {
+    hands = tracker.update(i420, ImageFormat::i420, t_us);
+  }
+  EXPECT_TRUE(hands.left.valid);
+  EXPECT_TRUE(hands.right.valid);
+  EXPECT_EQ(allocations.load() - before, 0);
 }
 
 }  // namespace

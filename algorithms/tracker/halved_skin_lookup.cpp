@@ -1,0 +1,123 @@
+// Majority-vote cell tables, and the row loop over each format's layout.
+#include "algorithms/tracker/halved_skin_lookup.hpp"
+
+#include "algorithms/tracker/halved_skin_rows.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <stdexcept>
+
+namespace handgrid::tracker {
+namespace {
+
+constexpr int kCellColours = 8 * 8 * 8;
+
+// Skin bits of every colour c0 | c1 << 8 | c2 << 16, and per cell how many of its colours are
+// skin, from which the cell's kind follows.
+struct ColourTable {
+  std::vector<std::uint64_t> bits = std::vector<std::uint64_t>((1u << 24) / 64, 0);
+  std::vector<int> skin_per_cell = std::vector<int>(kColourCellCount, 0);
+
+  void add(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2, bool skin) {
+    if (!skin) return;
+    const std::uint32_t colour = c0 | (std::uint32_t{c1} << 8) | (std::uint32_t{c2} << 16);
+    bits[colour >> 6] |= std::uint64_t{1} << (colour & 63);
+    ++skin_per_cell[colour_cell(c0, c1, c2)];
+  }
+  std::vector<std::uint8_t> cell_kinds() const {
+    std::vector<std::uint8_t> kinds(kColourCellCount);
+    for (std::size_t cell = 0; cell < kinds.size(); ++cell) {
+      const int skin = skin_per_cell[cell];
+      kinds[cell] = skin == 0 ? 0 : (skin == kCellColours ? 255 : kMixedCell);
+    }
+    return kinds;
+  }
+};
+
+ColourTable bgr_table(const SkinLookup& colours) {
+  ColourTable table;
+  for (int b = 0; b < 256; ++b) {
+    for (int g = 0; g < 256; ++g) {
+      for (int r = 0; r < 256; ++r) {
+        const auto b8 = static_cast<std::uint8_t>(b), g8 = static_cast<std::uint8_t>(g),
+                   r8 = static_cast<std::uint8_t>(r);
+        table.add(b8, g8, r8, colours.is_skin(b8, g8, r8));
+      }
+    }
+  }
+  return table;
+}
+
+// Every (Y, U, V) through cv::COLOR_YUV2BGR_YUYV, one V at a time: a 256 (U) x 512 image of
+// pixel pairs Y Y sharing U and V.
+ColourTable yuv_table(const SkinLookup& colours) {
+  ColourTable table;
+  cv::Mat yuyv(256, 512, CV_8UC2), bgr;
+  for (int v = 0; v < 256; ++v) {
+    for (int u = 0; u < 256; ++u) {
+      std::uint8_t* row = yuyv.ptr<std::uint8_t>(u);
+      for (int y = 0; y < 256; ++y) {
+        row[4 * y] = row[4 * y + 2] = static_cast<std::uint8_t>(y);
+        row[4 * y + 1] = static_cast<std::uint8_t>(u);
+        row[4 * y + 3] = static_cast<std::uint8_t>(v);
+      }
+    }
+    cv::cvtColor(yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
+    for (int u = 0; u < 256; ++u) {
+      const std::uint8_t* row = bgr.ptr<std::uint8_t>(u);
+      for (int y = 0; y < 256; ++y) {
+        const std::uint8_t* p = row + 6 * y;
+        table.add(static_cast<std::uint8_t>(y), static_cast<std::uint8_t>(u),
+                  static_cast<std::uint8_t>(v), colours.is_skin(p[0], p[1], p[2]));
+      }
+    }
+  }
+  return table;
+}
+
+}  // namespace
+
+HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours) {
+  ColourTable bgr = bgr_table(colours);
+  bgr_cells_ = bgr.cell_kinds();
+  bgr_colours_ = std::move(bgr.bits);
+  ColourTable yuv = yuv_table(colours);
+  yuv_cells_ = yuv.cell_kinds();
+  yuv_colours_ = std::move(yuv.bits);
+}
+
+void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const {
+  const cv::Size picture = picture_size(image, format);
+  if (!has_layout(image, format) || picture.width % 2 != 0 || picture.height % 2 != 0) {
+    throw std::invalid_argument("skin lookup: the image does not have the layout of its format");
+  }
+  mask.create(picture.height / 2, picture.width / 2, CV_8U);
+  const int width = mask.cols;
+  const SkinCells bgr{bgr_cells_.data(), bgr_colours_.data()};
+  const SkinCells yuv{yuv_cells_.data(), yuv_colours_.data()};
+  for (int y = 0; y < mask.rows; ++y) {
+    std::uint8_t* out = mask.ptr<std::uint8_t>(y);
+    switch (format) {
+      case ImageFormat::bgr:
+        skin_row_bgr(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width, bgr,
+                     out);
+        break;
+      case ImageFormat::yuyv:
+        skin_row_yuyv(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width,
+                      yuv, out);
+        break;
+      case ImageFormat::i420: {
+        const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
+        const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
+        const std::uint8_t* u = y_plane + luma + static_cast<std::size_t>(y) * width;
+        const std::uint8_t* v = u + luma / 4;
+        skin_row_i420(y_plane + static_cast<std::size_t>(2 * y) * picture.width,
+                      y_plane + static_cast<std::size_t>(2 * y + 1) * picture.width, u, v, width,
+                      yuv, out);
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace handgrid::tracker

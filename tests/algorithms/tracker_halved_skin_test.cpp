@@ -1,0 +1,150 @@
+// The fused halving and colour-cell lookup (HalvedSkinLookup) against its scalar definition and
+// against the float reference of the same steps: cv::resize INTER_AREA then the HSV histogram
+// mask, with YUV pictures first converted by OpenCV.
+#include "algorithms/tracker/halved_skin_lookup.hpp"
+#include "algorithms/tracker/halved_skin_rows.hpp"
+#include "algorithms/tracker/occupancy_likelihood.hpp"
+#include "algorithms/tracker/occupancy_likelihood_q16.hpp"
+#include "tests/algorithms/tracker_test_scene.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <array>
+#include <random>
+
+namespace handgrid::tracker {
+namespace {
+
+// Rendered hands, desk and wall with sensor noise, blurred so that edges mix the colours.
+cv::Mat noisy_scene(const CameraCalibration& camera) {
+  cv::Mat image =
+      test::render_cubes(camera, {640, 480}, {{0.62, 0.04, 0.07}, {1.08, 0.21, 0.14}}, 0.05);
+  cv::GaussianBlur(image, image, {5, 5}, 1.5);
+  cv::Mat noise(image.size(), CV_8UC3);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 24);
+  cv::add(image, noise, image);
+  return image;
+}
+
+// OpenCV's I420 of a BGR picture, and the YUYV with the same samples (each chroma row twice).
+cv::Mat to_i420(const cv::Mat& bgr) {
+  cv::Mat i420;
+  cv::cvtColor(bgr, i420, cv::COLOR_BGR2YUV_I420);
+  return i420;
+}
+cv::Mat to_yuyv(const cv::Mat& i420) {
+  const int w = i420.cols, h = i420.rows * 2 / 3;
+  const std::uint8_t* luma = i420.ptr<std::uint8_t>(0);
+  const std::uint8_t* u = luma + w * h;
+  const std::uint8_t* v = u + w * h / 4;
+  cv::Mat yuyv(h, w, CV_8UC2);
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* out = yuyv.ptr<std::uint8_t>(y);
+    for (int x = 0; x < w / 2; ++x) {
+      out[4 * x] = luma[y * w + 2 * x];
+      out[4 * x + 1] = u[(y / 2) * (w / 2) + x];
+      out[4 * x + 2] = luma[y * w + 2 * x + 1];
+      out[4 * x + 3] = v[(y / 2) * (w / 2) + x];
+    }
+  }
+  return yuyv;
+}
+
+// The float reference: BGR picture, area resize to half, HSV histogram mask.
+cv::Mat reference_mask(const cv::Mat& bgr) {
+  cv::Mat half;
+  cv::resize(bgr, half, {bgr.cols / 2, bgr.rows / 2}, 0.0, 0.0, cv::INTER_AREA);
+  return SkinModel::default_model().skin_mask(half, 0.4f);
+}
+
+const HalvedSkinLookup& lookup() {
+  static const SkinLookup colours(SkinModel::default_model(), 0.4f);
+  static const HalvedSkinLookup halved(colours);
+  return halved;
+}
+
+TEST(HalvedSkin, ScalarRowOfOneBlockIsTheCellOfItsRoundedMeans) {
+  // Blue 10, 11, 12, 14: rounded means of the rows 11 and 13, then 12 (cell 1); green 40..43
+  // gives 41 and 43, then 42 (cell 5); red 200 everywhere (cell 25).
+  const std::uint8_t top[6] = {10, 40, 200, 11, 42, 200};
+  const std::uint8_t bottom[6] = {12, 41, 200, 14, 43, 200};
+  std::vector<std::uint8_t> cells(kColourCellCount, 0);
+  std::vector<std::uint64_t> colours((1u << 24) / 64, 0);
+  cells[1 | (5 << 5) | (25 << 10)] = 255;
+  std::uint8_t mask = 0;
+  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  EXPECT_EQ(mask, 255);
+  // In a mixed cell the exact colour (12, 42, 200) decides: bit 12 | 42 << 8 | 200 << 16.
+  cells[1 | (5 << 5) | (25 << 10)] = kMixedCell;
+  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  EXPECT_EQ(mask, 0);
+  const std::uint32_t colour = 12 | (42 << 8) | (200 << 16);
+  colours[colour >> 6] |= std::uint64_t{1} << (colour & 63);
+  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  EXPECT_EQ(mask, 255);
+}
+
+TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
+  std::mt19937 rng(3);
+  // Random kinds, a third of them mixed, and random colour bits.
+  std::vector<std::uint8_t> cells(kColourCellCount);
+  for (std::uint8_t& c : cells) c = std::array<std::uint8_t, 3>{0, 255, kMixedCell}[rng() % 3];
+  std::vector<std::uint64_t> colours((1u << 24) / 64);
+  for (std::uint64_t& word : colours) word = (std::uint64_t{rng()} << 32) | rng();
+  const SkinCells table{cells.data(), colours.data()};
+  for (const int width : {1, 7, 8, 9, 37, 320}) {
+    std::vector<std::uint8_t> top(6 * width), bottom(6 * width), u(width), v(width);
+    for (auto* row : {&top, &bottom, &u, &v}) {
+      for (std::uint8_t& byte : *row) byte = static_cast<std::uint8_t>(rng());
+    }
+    std::vector<std::uint8_t> vector(width), scalar_mask(width);
+    skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
+    scalar::skin_row_bgr(top.data(), bottom.data(), width, table, scalar_mask.data());
+    EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", " << skin_row_variant();
+    skin_row_yuyv(top.data(), bottom.data(), width, table, vector.data());
+    scalar::skin_row_yuyv(top.data(), bottom.data(), width, table, scalar_mask.data());
+    EXPECT_EQ(vector, scalar_mask) << "YUYV, width " << width << ", " << skin_row_variant();
+    skin_row_i420(top.data(), bottom.data(), u.data(), v.data(), width, table, vector.data());
+    scalar::skin_row_i420(top.data(), bottom.data(), u.data(), v.data(), width, table,
+                          scalar_mask.data());
+    EXPECT_EQ(vector, scalar_mask) << "I420, width " << width << ", " << skin_row_variant();
+  }
+}
+
+// Fraction of mask pixels where the fused lookup and the float reference disagree.
+double disagreement(const cv::Mat& ours, const cv::Mat& reference) {
+  EXPECT_EQ(ours.size(), reference.size());
+  return static_cast<double>(cv::countNonZero(ours != reference)) /
+         static_cast<double>(reference.total());
+}
+
+TEST(HalvedSkin, EachFormatAgreesWithTheFloatReference) {
+  for (const CameraCalibration& camera : test::front_and_side_rig().cameras) {
+    const cv::Mat bgr = noisy_scene(camera);
+    const cv::Mat i420 = to_i420(bgr), yuyv = to_yuyv(i420);
+    cv::Mat ours, bgr_of_i420, bgr_of_yuyv;
+    cv::cvtColor(i420, bgr_of_i420, cv::COLOR_YUV2BGR_I420);
+    cv::cvtColor(yuyv, bgr_of_yuyv, cv::COLOR_YUV2BGR_YUYV);
+
+    const cv::Mat reference = reference_mask(bgr);
+    ASSERT_GT(cv::countNonZero(reference), 500);
+    lookup().mask_half(bgr, ImageFormat::bgr, ours);
+    const double bgr_disagreement = disagreement(ours, reference);
+    lookup().mask_half(i420, ImageFormat::i420, ours);
+    const double i420_disagreement = disagreement(ours, reference_mask(bgr_of_i420));
+    lookup().mask_half(yuyv, ImageFormat::yuyv, ours);
+    const double yuyv_disagreement = disagreement(ours, reference_mask(bgr_of_yuyv));
+    // BGR: the same exactly rounded means and the same colour decisions as the reference.
+    EXPECT_EQ(bgr_disagreement, 0.0);
+    // YUV: the mean is taken before the conversion to BGR instead of after it, which moves a
+    // colour by about one unit; only pixels that close to the model's boundary change (0.7% of
+    // this scene, whose noisy wall lies near it).
+    EXPECT_LT(i420_disagreement, 0.01);
+    EXPECT_LT(yuyv_disagreement, 0.01);
+  }
+}
+
+}  // namespace
+}  // namespace handgrid::tracker
