@@ -20,10 +20,14 @@ void look_up(const std::uint16_t* cell_of, int stride, const SkinCells& table, s
              Channel channel) {
   for (int j = 0; j < kStep_px; ++j) {
     const std::uint16_t cell = cell_of[stride * j];
+    // Both answers, then a select: mixed cells are too frequent on noisy surfaces near the
+    // model's boundary for a branch to predict.
     const std::uint8_t kind = table.cells[cell];
-    mask[j] = kind != kMixedCell
-                  ? kind
-                  : skin_of(table, cell, channel(j, 0), channel(j, 1), channel(j, 2));
+    const std::uint32_t colour =
+        channel(j, 0) | (std::uint32_t{channel(j, 1)} << 8) | (std::uint32_t{channel(j, 2)} << 16);
+    const std::uint8_t exact =
+        static_cast<std::uint8_t>(0u - ((table.colours[colour >> 6] >> (colour & 63)) & 1u));
+    mask[j] = kind == kMixedCell ? exact : kind;
   }
 }
 

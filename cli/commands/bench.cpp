@@ -1,8 +1,8 @@
 // handgrid bench: our pipeline against a plain OpenCV float implementation of the same steps, on
 // the same frames in one process, interleaved over several rounds.
+#include "algorithms/tracker/halved_skin_lookup.hpp"
 #include "algorithms/tracker/hand_kalman.hpp"
 #include "algorithms/tracker/hand_tracker.hpp"
-#include "algorithms/tracker/integer_kernels.hpp"
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
 #include "algorithms/tracker/skin_lookup.hpp"
 #include "base/command_line.hpp"
@@ -47,19 +47,19 @@ class OurPipeline {
  public:
   OurPipeline(const RigCalibration& rig, const tracker::TrackerConfig& config)
       : rectangles_(tracker::ScreenRectangles::build(rig, config.grid, 1)),
-        lookup_(tracker::SkinModel::default_model(), config.skin_threshold),
+        colours_(tracker::SkinModel::default_model(), config.skin_threshold),
+        lookup_(colours_),
         occupancy_(config.min_cameras_seeing),
-        halves_(rig.cameras.size()),
         masks_(rig.cameras.size()) {}
 
+  // The scale space is fused into the skin lookup: its time is in skin_us, scale_us stays 0.
   StageTimes run(const FramePairs& pairs) {
     StageTimes t;
     for (const auto& images : pairs) {
       auto start = Clock::now();
-      for (std::size_t c = 0; c < images.size(); ++c) tracker::halve_bgr(images[c], halves_[c]);
-      t.scale_us += us_since(start);
-      start = Clock::now();
-      for (std::size_t c = 0; c < images.size(); ++c) lookup_.mask_bgr(halves_[c], masks_[c]);
+      for (std::size_t c = 0; c < images.size(); ++c) {
+        lookup_.mask_half(images[c], tracker::ImageFormat::bgr, masks_[c]);
+      }
       t.skin_us += us_since(start);
       start = Clock::now();
       occupancy_.compute(rectangles_, masks_, likelihood_);
@@ -76,9 +76,10 @@ class OurPipeline {
 
  private:
   tracker::ScreenRectangles rectangles_;
-  tracker::SkinLookup lookup_;
+  tracker::SkinLookup colours_;
+  tracker::HalvedSkinLookup lookup_;
   tracker::OccupancyLikelihoodQ16 occupancy_;
-  std::vector<cv::Mat> halves_, masks_;
+  std::vector<cv::Mat> masks_;
   std::vector<tracker::LikelihoodQ16> likelihood_;
   tracker::HandKalman kalman_[2];
 };
@@ -179,14 +180,15 @@ std::string stages_json(const StageTimes& t) {
 }  // namespace
 
 int run_bench(const Arguments& args) {
-  CommandLine cli("handgrid bench",
-                  "Times our tracker stages (integer scale space, colour lookup, integer integral\n"
-                  "images and Q16 cells, our Kalman filters) against a plain OpenCV float version\n"
-                  "of the same steps (cv::resize, cvtColor HSV, calcBackProject, threshold,\n"
-                  "cv::integral, per-cell double likelihood, cv::KalmanFilter) at scale level 1,\n"
-                  "on the same frames held in memory, alternating the two every round. Each\n"
-                  "stage's figure is its fastest round, in microseconds per frame pair; the whole\n"
-                  "tracker (with split, refinement and tracks) is timed too.");
+  CommandLine cli(
+      "handgrid bench",
+      "Times our tracker stages (scale space fused into the colour-cell lookup, integer\n"
+      "integral images and Q16 cells, our Kalman filters) against a plain OpenCV float version\n"
+      "of the same steps (cv::resize, cvtColor HSV, calcBackProject, threshold,\n"
+      "cv::integral, per-cell double likelihood, cv::KalmanFilter) at scale level 1,\n"
+      "on the same frames held in memory, alternating the two every round. Each\n"
+      "stage's figure is its fastest round, in microseconds per frame pair; the whole\n"
+      "tracker (with split, refinement and tracks) is timed too.");
   cli.option("recording", "DIR", "recording whose frames to use", std::nullopt, true)
       .option("frames", "N", "frame pairs to load", "120")
       .option("rounds", "N", "rounds, each running both pipelines over all frames", "5")
@@ -240,8 +242,9 @@ int run_bench(const Arguments& args) {
   std::printf("%zu frame pairs, %d rounds, fastest round per stage, us per frame pair\n", count,
               rounds);
   std::printf("  stage         ours   opencv\n");
-  std::printf("  scale      %7.1f  %7.1f\n", best_ours.scale_us, best_reference.scale_us);
-  std::printf("  skin       %7.1f  %7.1f\n", best_ours.skin_us, best_reference.skin_us);
+  std::printf("  scale      (fused)  %7.1f\n", best_reference.scale_us);
+  std::printf("  skin       %7.1f  %7.1f  (ours: scale space and skin)\n", best_ours.skin_us,
+              best_reference.skin_us);
   std::printf("  cells      %7.1f  %7.1f\n", best_ours.cells_us, best_reference.cells_us);
   std::printf("  kalman     %7.2f  %7.2f\n", best_ours.kalman_us, best_reference.kalman_us);
   std::printf("  total      %7.1f  %7.1f  speedup %.2f\n", best_ours.total(),
