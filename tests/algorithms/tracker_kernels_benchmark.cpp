@@ -1,5 +1,6 @@
 // Google Benchmark cases of the tracker kernels beside the OpenCV calls they replace, over image
 // size (scale-space level) and grid step. Not a test: run bin/handgrid_tracker_kernels_benchmark.
+#include "algorithms/tracker/halved_skin_lookup.hpp"
 #include "algorithms/tracker/integer_kernels.hpp"
 #include "algorithms/tracker/occupancy_likelihood.hpp"
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
@@ -55,6 +56,34 @@ void BM_HsvHistogramMask(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(image.total()));
 }
 
+// The fused halving and lookup from 640x480 in each format: range(0) is an ImageFormat.
+void BM_HalvedSkinLookup(benchmark::State& state) {
+  static const SkinLookup colours(SkinModel::default_model(), 0.4f);
+  static const HalvedSkinLookup lookup(colours);
+  const auto format = static_cast<ImageFormat>(state.range(0));
+  const cv::Mat bgr = scene(0);
+  cv::Mat image, mask;
+  if (format == ImageFormat::bgr) image = bgr;
+  if (format != ImageFormat::bgr) cv::cvtColor(bgr, image, cv::COLOR_BGR2YUV_I420);
+  if (format == ImageFormat::yuyv) {
+    // The I420 samples repacked, each chroma row serving two picture rows.
+    const cv::Mat i420 = image;
+    image.create(480, 640, CV_8UC2);
+    const std::uint8_t* y_plane = i420.ptr<std::uint8_t>(0);
+    for (int y = 0; y < 480; ++y) {
+      std::uint8_t* out = image.ptr<std::uint8_t>(y);
+      for (int x = 0; x < 320; ++x) {
+        out[4 * x] = y_plane[y * 640 + 2 * x];
+        out[4 * x + 1] = y_plane[640 * 480 + (y / 2) * 320 + x];
+        out[4 * x + 2] = y_plane[y * 640 + 2 * x + 1];
+        out[4 * x + 3] = y_plane[640 * 480 * 5 / 4 + (y / 2) * 320 + x];
+      }
+    }
+  }
+  for (auto _ : state) lookup.mask_half(image, format, mask);
+  state.SetItemsProcessed(state.iterations() * 640 * 480);
+}
+
 // range(0): grid step in millimetres (50, 20, 10); masks at scale level 1.
 template <bool kFixed>
 void BM_CellLikelihoods(benchmark::State& state) {
@@ -83,6 +112,10 @@ void BM_CellLikelihoods(benchmark::State& state) {
 
 BENCHMARK(BM_HalveBgr);
 BENCHMARK(BM_OpencvResizeArea);
+BENCHMARK(BM_HalvedSkinLookup)
+    ->Arg(static_cast<int>(ImageFormat::bgr))
+    ->Arg(static_cast<int>(ImageFormat::yuyv))
+    ->Arg(static_cast<int>(ImageFormat::i420));
 BENCHMARK(BM_SkinLookupMask)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_HsvHistogramMask)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_CellLikelihoods<true>)->Arg(50)->Arg(20)->Arg(10);
