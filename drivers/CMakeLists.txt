@@ -6,3 +6,6 @@ add_library(handgrid_drivers
 )
 handgrid_target_defaults(handgrid_drivers)
 target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threads::Threads)
+
+# gpio/: the status lights (handgrid_drivers_gpio).
+add_subdirectory(gpio)
