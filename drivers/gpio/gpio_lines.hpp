@@ -14,9 +14,9 @@ namespace handgrid::drivers {
 // (gpiochip0) or a chip label (pinctrl-bcm2711). With `line_name` set the line is found by name,
 // on `chip` when given, else on every chip; otherwise `offset` on `chip` (empty: gpiochip0).
 struct LineSpec {
-  std::string chip;
-  std::optional<unsigned> offset;
-  std::string line_name;
+  std::string chip{};
+  std::optional<unsigned> offset{};
+  std::string line_name{};
   bool active_low = false;  // the kernel inverts: active drives the pin low
 };
 
