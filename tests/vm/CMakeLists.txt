@@ -25,6 +25,9 @@ endfunction()
 handgrid_add_vm_test(handgrid_vm_can_tests SOURCES can_raw_socket_test.cpp)
 handgrid_add_vm_test(handgrid_vm_gpio_tests SOURCES gpio_line_test.cpp gpio_sim_pin.cpp
   LIBS PkgConfig::LIBGPIOD)
+handgrid_add_vm_test(handgrid_vm_status_lights_tests
+  SOURCES status_lights_test.cpp sim_pin_recording.cpp gpio_sim_pin.cpp
+  LIBS handgrid_drivers_gpio)
 handgrid_add_vm_test(handgrid_vm_v4l2_tests
   SOURCES vivid_capture_test.cpp loopback_capture_test.cpp recording_loopback_test.cpp
           recording_feeder.cpp v4l2_device.cpp
