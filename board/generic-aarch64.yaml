@@ -2,6 +2,9 @@
 # the SoC's first GPIO chip, a USB CAN adapter (gs_usb) and a USB serial console.
 board: generic-aarch64
 gpio:
+  # Status lights (docs/lights.md): running, degraded, fault are a stack light's green, amber
+  # and red lamps, or an RGB light's green, blue and red channels; active-high unless the
+  # configuration sets active_low. Wire them so that a pin's idle pull leaves its lamp dark.
   chip_label: ""          # empty: the first chip, /dev/gpiochip0
   lights: {running: 0, degraded: 1, fault: 2}
 console:

@@ -2,6 +2,9 @@
 # pinctrl-bcm2711; line offsets are BCM GPIO numbers.
 board: raspberry-pi-4
 gpio:
+  # Status lights (docs/lights.md): running, degraded, fault are a stack light's green, amber
+  # and red lamps, or an RGB light's green, blue and red channels; active-high unless the
+  # configuration sets active_low. Wire them so that a pin's idle pull leaves its lamp dark.
   chip_label: pinctrl-bcm2711
   lights: {running: 17, degraded: 27, fault: 22}   # header pins 11, 13, 15
 console:

@@ -2,6 +2,9 @@
 # different label than the Pi 4's; the BCM GPIO numbers are still the line offsets.
 board: raspberry-pi-5
 gpio:
+  # Status lights (docs/lights.md): running, degraded, fault are a stack light's green, amber
+  # and red lamps, or an RGB light's green, blue and red channels; active-high unless the
+  # configuration sets active_low. Wire them so that a pin's idle pull leaves its lamp dark.
   chip_label: pinctrl-rp1
   lights: {running: 17, degraded: 27, fault: 22}
 console:

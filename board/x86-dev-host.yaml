@@ -2,7 +2,10 @@
 # on standard input or a pty.
 board: x86-dev-host
 gpio:
-  chip_label: gpio-sim.0-node0
+  # Status lights (docs/lights.md): running, degraded, fault are a stack light's green, amber
+  # and red lamps, or an RGB light's green, blue and red channels; active-high unless the
+  # configuration sets active_low. Wire them so that a pin's idle pull leaves its lamp dark.
+  chip_label: handgrid-sim    # the label tests/vm/guest/devices.sh gives its gpio-sim chip
   lights: {running: 0, degraded: 1, fault: 2}
 console:
   uart: ""                # empty: standard input

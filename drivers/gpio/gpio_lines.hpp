@@ -11,8 +11,9 @@
 namespace handgrid::drivers {
 
 // Where one line is. `chip` is a character device path (/dev/gpiochip0), a chip name
-// (gpiochip0) or a chip label (pinctrl-bcm2711). With `line_name` set the line is found by name,
-// on `chip` when given, else on every chip; otherwise `offset` on `chip` (empty: gpiochip0).
+// (gpiochip0), a chip label (pinctrl-bcm2711) or a chip number (0). With `line_name` set the line
+// is found by name, on `chip` when given, else on every chip; otherwise `offset` on `chip` (empty:
+// gpiochip0).
 struct LineSpec {
   std::string chip{};
   std::optional<unsigned> offset{};

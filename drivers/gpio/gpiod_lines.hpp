@@ -13,7 +13,4 @@ namespace handgrid::drivers {
 // Lines requested with `consumer` as their user, as gpioinfo shows it.
 std::unique_ptr<GpioLines> make_gpiod_lines(const std::string& consumer = "handgridd");
 
-// The libgpiod API generation this build uses: 1 or 2.
-int gpiod_api_generation();
-
 }  // namespace handgrid::drivers

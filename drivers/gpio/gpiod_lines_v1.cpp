@@ -90,6 +90,4 @@ std::unique_ptr<GpioLines> make_gpiod_lines(const std::string& consumer) {
   return std::make_unique<GpiodV1Lines>(consumer);
 }
 
-int gpiod_api_generation() { return 1; }
-
 }  // namespace handgrid::drivers

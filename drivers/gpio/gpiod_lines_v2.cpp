@@ -67,9 +67,13 @@ std::vector<std::string> chip_paths() {
   return paths;
 }
 
-// The chip `wanted` names: a path, a chip name or a label; empty is gpiochip0.
+// The chip `wanted` names: a path, a chip name, a label or a number (as libgpiod 1's lookup
+// takes them); empty is gpiochip0.
 OpenChip open_chip(const std::string& wanted) {
   if (wanted.empty()) return open_chip("gpiochip0");
+  if (std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return open_chip("gpiochip" + wanted);
+  }
   if (wanted.find('/') != std::string::npos) {
     OpenChip open = open_path(wanted);
     if (!open.chip) throw GpioError(gpiod_messages::no_chip(wanted, errno ? errno : ENODEV));
@@ -173,7 +177,5 @@ class GpiodV2Lines : public GpioLines {
 std::unique_ptr<GpioLines> make_gpiod_lines(const std::string& consumer) {
   return std::make_unique<GpiodV2Lines>(consumer);
 }
-
-int gpiod_api_generation() { return 2; }
 
 }  // namespace handgrid::drivers
