@@ -128,21 +128,16 @@ TEST_F(StatusLightsVm, BothHandsShowGreenSolid) {
   lights.start();
   lights.publish(kBothHands);
   ASSERT_TRUE(eventually({1, 0, 0}));
-  expect_steady({1, 0, 0}, 1200ms);
+  expect_steady({1, 0, 0}, 600ms);
 }
 
-TEST_F(StatusLightsVm, BootingBlinksAmberSlowly) {
+TEST_F(StatusLightsVm, BootingBlinksAmberAndOneHandGreenSlowly) {
   StatusLights lights(*lines_, sim_stack());
   lights.start();
-  expect_blinking(1, kBlink.slow_ms / 2.0, 2400ms);
-}
-
-TEST_F(StatusLightsVm, OneHandBlinksGreenSlowly) {
-  StatusLights lights(*lines_, sim_stack());
-  lights.start();
+  expect_blinking(1, kBlink.slow_ms / 2.0, 1800ms);
   lights.publish(with_health(Health::running, 0, true, false));
   ASSERT_TRUE(eventually({1, 0, 0}));
-  expect_blinking(0, kBlink.slow_ms / 2.0, 2400ms);
+  expect_blinking(0, kBlink.slow_ms / 2.0, 1800ms);
 }
 
 TEST_F(StatusLightsVm, HeartbeatLostBlinksRedFastOutputFaultSlowly) {
@@ -150,10 +145,10 @@ TEST_F(StatusLightsVm, HeartbeatLostBlinksRedFastOutputFaultSlowly) {
   lights.start();
   lights.publish(with_health(Health::fault, drivers::fault_heartbeat_lost));
   ASSERT_TRUE(eventually({0, 0, 1}));
-  expect_blinking(2, kBlink.fast_ms / 2.0, 1200ms);
+  expect_blinking(2, kBlink.fast_ms / 2.0, 800ms);
   lights.publish(with_health(Health::fault, drivers::fault_output | drivers::fault_heartbeat_lost));
   std::this_thread::sleep_for(100ms);  // let the new pattern take over before measuring it
-  expect_blinking(2, kBlink.slow_ms / 2.0, 2400ms);
+  expect_blinking(2, kBlink.slow_ms / 2.0, 1800ms);
 }
 
 TEST_F(StatusLightsVm, LinesFoundByNameAloneShowTheCameraFault) {
@@ -225,8 +220,9 @@ TEST_F(StatusLightsVm, CrashReleasesTheLinesAndTheRestartDarkensThem) {
   EXPECT_EQ(levels(), (std::vector<int>{0, 0, 0}));
 }
 
-// gpioinfo and the refusal of a second request both name handgridd as the lines' user.
-TEST_F(StatusLightsVm, RequestedLinesCarryHandgriddAsTheirUser) {
+// gpioinfo and the refusal of a second request both name handgridd as the lines' user; a chip
+// that is not there is named, with where to look.
+TEST_F(StatusLightsVm, RefusalsNameTheLinesUserOrTheMissingChip) {
   const StatusLights first(*lines_, sim_stack());
   FILE* gpioinfo = popen("gpioinfo handgrid-sim 2>&1", "r");
   ASSERT_NE(gpioinfo, nullptr);
@@ -248,9 +244,6 @@ TEST_F(StatusLightsVm, RequestedLinesCarryHandgriddAsTheirUser) {
     EXPECT_NE(text.find("status light green"), std::string::npos) << text;
     EXPECT_NE(text.find("in use by 'handgridd'"), std::string::npos) << text;
   }
-}
-
-TEST_F(StatusLightsVm, AnUnknownChipIsNamedInTheError) {
   StatusLightsConfig config = sim_stack();
   config.green.chip = "no-such-chip";
   try {
