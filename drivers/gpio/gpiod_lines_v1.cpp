@@ -6,6 +6,7 @@
 #include <gpiod.h>
 
 #include <cerrno>
+#include <utility>
 
 namespace handgrid::drivers {
 namespace {
