@@ -6,3 +6,6 @@ add_library(handgrid_drivers
 )
 handgrid_target_defaults(handgrid_drivers)
 target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threads::Threads)
+
+# can/: the CAN output (config/handgrid.dbc over SocketCAN).
+add_subdirectory(can)
