@@ -161,10 +161,10 @@ void CanOutput::queue_status() {
 
 CanOutput::Clock::time_point CanOutput::next_deadline() const {
   Clock::time_point deadline = std::min(next_status_, next_retry_);
-  if (bus_->link_state() == CanLinkState::down) deadline = std::min(deadline, next_reopen_);
-  if (have_state_) {
-    for (const auto sent : last_action_sent_) {
-      deadline = std::min(deadline, sent + kActionRefreshPeriod);
+  if (bus_->link_state() == CanLinkState::down) return std::min(deadline, next_reopen_);
+  for (std::size_t side = 0; side < last_action_.size(); ++side) {
+    if (last_action_[side]) {
+      deadline = std::min(deadline, last_action_sent_[side] + kActionRefreshPeriod);
     }
   }
   return deadline;
