@@ -9,6 +9,13 @@ console:
   baud: 115200
 can:
   interface: can0
+  # Set up by the OS, not by handgridd (docs/can.md). restart_ms is what brings the controller
+  # back after bus-off; without it the bus stays off until someone restarts it by hand:
+  #   ip link set can0 type can bitrate 500000 restart-ms 100 && ip link set can0 up
+  # or /etc/systemd/network/80-can0.network: [Match] Name=can0, [CAN] BitRate=500000,
+  # RestartSec=100ms.
+  bitrate: 500000
+  restart_ms: 100
 rs485:
   port: /dev/ttyUSB0
 cameras:

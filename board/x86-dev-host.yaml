@@ -9,6 +9,10 @@ console:
   baud: 115200
 can:
   interface: vcan0
+  # vcan has no bit timing and never goes bus-off: `ip link add dev vcan0 type vcan` and
+  # `ip link set vcan0 up` are its whole set-up (docs/can.md).
+  bitrate: 0
+  restart_ms: 0
 rs485:
   port: ""
 cameras:
