@@ -60,8 +60,8 @@ class CanOutput {
   CanOutputStatus status() const;
 
   // One pass of the output's loop at `now`: reopens a closed bus when due, delivers received
-  // commands, queues what is due and sends. The thread calls it; tests call it directly with
-  // the times they choose.
+  // commands, queues what is due and sends. The thread calls it; tests call it directly, with
+  // the times they choose, on an output they never start().
   void service(Clock::time_point now);
   // When service() next has something to do, if nothing arrives before.
   Clock::time_point next_deadline() const;
