@@ -25,7 +25,8 @@ endfunction()
 handgrid_add_vm_test(handgrid_vm_can_tests SOURCES can_raw_socket_test.cpp)
 # The CAN output (drivers/can) on vcan0/vcan1: frames, commands, a full queue, error frames,
 # interfaces going down and coming back.
-handgrid_add_vm_test(handgrid_vm_can_output_tests SOURCES can_output_test.cpp LIBS handgrid_can)
+handgrid_add_vm_test(handgrid_vm_can_output_tests SOURCES can_output_test.cpp vcan_link.cpp
+  LIBS handgrid_can)
 handgrid_add_vm_test(handgrid_vm_gpio_tests SOURCES gpio_line_test.cpp gpio_sim_pin.cpp
   LIBS PkgConfig::LIBGPIOD)
 handgrid_add_vm_test(handgrid_vm_v4l2_tests

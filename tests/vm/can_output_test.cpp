@@ -23,6 +23,7 @@
 #include "drivers/can/can_output_config.hpp"
 #include "drivers/can/socketcan_bus.hpp"
 #include "tests/vm/unique_fd.hpp"
+#include "tests/vm/vcan_link.hpp"
 
 namespace handgrid::vm {
 namespace {
@@ -130,7 +131,7 @@ std::unique_ptr<CanOutput> output_on(const std::string& interface, RecordingSink
 
 std::vector<std::uint8_t> payload(const canfd_frame& f) { return {f.data, f.data + f.len}; }
 
-TEST(CanOutputOnVcan, AListenerReceivesStatusMotionAndActionFrames) {
+TEST(CanOutputOnVcan, SendsTheStateAsDbcFramesAndDeliversTheControllersCommands) {
   UniqueFd listener = open_listener("vcan0");
   ASSERT_TRUE(listener.valid()) << "vcan0: " << std::strerror(errno);
   RecordingSink sink;
@@ -157,21 +158,12 @@ TEST(CanOutputOnVcan, AListenerReceivesStatusMotionAndActionFrames) {
   ASSERT_TRUE(receive_id(listener, 0x100, f)) << "only one HG_Status";
   EXPECT_EQ(f.data[1] >> 4, (alive + 1) & 0x0F);
   EXPECT_FALSE(output->status().fault()) << output->status().last_error;
-}
 
-TEST(CanOutputOnVcan, CommandsFromTheControllerReachTheSink) {
-  UniqueFd controller = open_listener("vcan0");
-  ASSERT_TRUE(controller.valid()) << "vcan0: " << std::strerror(errno);
-  RecordingSink sink;
-  auto output = output_on("vcan0", sink);
-  output->start();
-  ASSERT_TRUE(eventually([&] { return output->status().link == CanLinkState::error_active; }))
-      << output->status().last_error;
-
-  ASSERT_TRUE(write_frame(controller, 0x120, {0x01}));  // not ours: filtered out
-  ASSERT_TRUE(write_frame(controller, 0x110, {0x00}));
-  ASSERT_TRUE(write_frame(controller, 0x112, {0x03}));
-  ASSERT_TRUE(write_frame(controller, 0x113, {0x07, 0x01}));
+  // The listener plays the controller.
+  ASSERT_TRUE(write_frame(listener, 0x120, {0x01}));  // not ours: filtered out
+  ASSERT_TRUE(write_frame(listener, 0x110, {0x00}));
+  ASSERT_TRUE(write_frame(listener, 0x112, {0x03}));
+  ASSERT_TRUE(write_frame(listener, 0x113, {0x07, 0x01}));
   ASSERT_TRUE(eventually([&] { return sink.commands().size() >= 3; }));
   const auto commands = sink.commands();
   ASSERT_EQ(commands.size(), 3u);
@@ -183,12 +175,12 @@ TEST(CanOutputOnVcan, CommandsFromTheControllerReachTheSink) {
   EXPECT_EQ(commands[2].value, 0x0107u);
 }
 
-// vcan transmits at once and never fills, so a token-bucket qdisc that lets about eight frames
+// vcan transmits at once and never fills, so a token-bucket qdisc that lets about sixty frames
 // a second through and queues two stands in for a slow, busy bus.
 class SlowVcan1 : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(sh("tc qdisc add dev vcan1 root tbf rate 1kbit burst 32 limit 32"), 0)
+    ASSERT_EQ(sh("tc qdisc add dev vcan1 root tbf rate 8kbit burst 32 limit 32"), 0)
         << "cannot slow vcan1 down with a tbf qdisc";
   }
   void TearDown() override { sh("tc qdisc del dev vcan1 root"); }
@@ -212,7 +204,7 @@ TEST_F(SlowVcan1, AFullQueueDropsTheOldestMotionFramesAndStatusStillGetsThrough)
   RecordingSink sink;
   auto output = output_on("vcan1", sink);
   output->start();
-  // Frame pairs at a camera's pace: four motion frames each against eight frames a second.
+  // Four motion frames per published frame pair, about 400 a second, against sixty.
   std::uint32_t frame = 0;
   const bool dropped = eventually([&] {
     output->publish(known_state(++frame));
@@ -262,9 +254,9 @@ TEST(CanOutputOnVcan, SurvivesTheInterfaceGoingDownAndUp) {
   output->start();
   ASSERT_TRUE(eventually([&] { return output->status().link == CanLinkState::error_active; }));
 
-  ASSERT_EQ(sh("ip link set vcan0 down"), 0);
+  ASSERT_TRUE(set_link_up("vcan0", false)) << std::strerror(errno);
   const bool went_down = eventually([&] { return output->status().fault(); });
-  ASSERT_EQ(sh("ip link set vcan0 up"), 0);
+  ASSERT_TRUE(set_link_up("vcan0", true)) << std::strerror(errno);
   ASSERT_TRUE(went_down) << "the output did not notice vcan0 going down";
   ASSERT_TRUE(eventually([&] { return !output->status().fault(); })) << output->status().last_error;
   EXPECT_GE(output->status().bus.reopens, 1u);
@@ -280,8 +272,8 @@ TEST(CanOutputOnVcan, SurvivesTheInterfaceGoingDownAndUp) {
 // is missing and then appears with a new index. vcan7 is this test's own.
 class OwnInterface : public ::testing::Test {
  protected:
-  void TearDown() override { sh("ip link del vcan7 2>/dev/null"); }
-  static int create() { return sh("ip link add dev vcan7 type vcan && ip link set vcan7 up"); }
+  void TearDown() override { delete_link("vcan7"); }
+  static bool create() { return add_vcan("vcan7") && set_link_up("vcan7", true); }
 };
 
 TEST_F(OwnInterface, AMissingInterfaceIsOpenedWhenItAppearsAndAgainWhenItComesBack) {
@@ -292,7 +284,7 @@ TEST_F(OwnInterface, AMissingInterfaceIsOpenedWhenItAppearsAndAgainWhenItComesBa
   EXPECT_TRUE(output->status().fault());
   EXPECT_NE(output->status().last_error.find("vcan7"), std::string::npos);
 
-  ASSERT_EQ(create(), 0);
+  ASSERT_TRUE(create()) << std::strerror(errno);
   ASSERT_TRUE(eventually([&] { return !output->status().fault(); })) << "vcan7 never opened";
   {
     UniqueFd listener = open_listener("vcan7");
@@ -300,10 +292,10 @@ TEST_F(OwnInterface, AMissingInterfaceIsOpenedWhenItAppearsAndAgainWhenItComesBa
     ASSERT_TRUE(listener.valid() && receive_id(listener, 0x100, f)) << "no status on vcan7";
   }
 
-  ASSERT_EQ(sh("ip link del vcan7"), 0);
+  ASSERT_TRUE(delete_link("vcan7")) << std::strerror(errno);
   ASSERT_TRUE(eventually([&] { return output->status().fault(); }))
       << "the output did not notice vcan7 vanishing";
-  ASSERT_EQ(create(), 0);
+  ASSERT_TRUE(create()) << std::strerror(errno);
   ASSERT_TRUE(eventually([&] { return !output->status().fault(); })) << output->status().last_error;
   UniqueFd listener = open_listener("vcan7");
   canfd_frame f{};
@@ -312,24 +304,20 @@ TEST_F(OwnInterface, AMissingInterfaceIsOpenedWhenItAppearsAndAgainWhenItComesBa
 }
 
 // vcan starts with the CAN FD MTU (72); a classic controller's interface has 16.
-class FdAndClassicInterfaces : public ::testing::Test {
+class ClassicMtuOnVcan1 : public ::testing::Test {
  protected:
-  void TearDown() override { sh("ip link del vcan8 2>/dev/null; ip link del vcan9 2>/dev/null"); }
+  void TearDown() override {
+    set_link_up("vcan1", false);
+    set_mtu("vcan1", CANFD_MTU);
+    set_link_up("vcan1", true);
+  }
 };
 
-TEST_F(FdAndClassicInterfaces, FdFramesGoOutOnAnFdInterfaceAndAClassicOneIsRefused) {
-  ASSERT_EQ(sh("ip link add dev vcan8 type vcan && ip link set vcan8 mtu 72 && "
-               "ip link set vcan8 up && ip link add dev vcan9 type vcan && "
-               "ip link set vcan9 mtu 16 && ip link set vcan9 up"),
-            0);
-  drivers::SocketCanBus classic("vcan9", 0x100, true);
-  EXPECT_FALSE(classic.reopen());
-  EXPECT_NE(classic.last_error().find("CAN FD"), std::string::npos) << classic.last_error();
-
-  UniqueFd listener = open_listener("vcan8", true);
+TEST_F(ClassicMtuOnVcan1, FdFramesGoOutOnAnFdInterfaceAndAClassicOneIsRefused) {
+  UniqueFd listener = open_listener("vcan1", true);
   ASSERT_TRUE(listener.valid());
   RecordingSink sink;
-  auto output = output_on("vcan8", sink, true);
+  auto output = output_on("vcan1", sink, true);
   output->start();
   output->publish(known_state(0x12345));
   canfd_frame f{};
@@ -338,10 +326,18 @@ TEST_F(FdAndClassicInterfaces, FdFramesGoOutOnAnFdInterfaceAndAClassicOneIsRefus
   while (f.can_id != 0x101 && std::chrono::steady_clock::now() < deadline) {
     if (wait_readable(listener.get(), 100)) size = ::read(listener.get(), &f, sizeof f);
   }
-  ASSERT_EQ(f.can_id, 0x101u) << "no HG_LeftPosition on vcan8";
+  output.reset();
+  ASSERT_EQ(f.can_id, 0x101u) << "no HG_LeftPosition on vcan1";
   EXPECT_EQ(size, static_cast<ssize_t>(CANFD_MTU));
   EXPECT_EQ(payload(f),
             (std::vector<std::uint8_t>{0x7B, 0x00, 0xD2, 0xFF, 0xDC, 0x05, 0x01, 0x45}));
+
+  ASSERT_TRUE(set_link_up("vcan1", false) && set_mtu("vcan1", CAN_MTU) &&
+              set_link_up("vcan1", true))
+      << std::strerror(errno);
+  drivers::SocketCanBus classic("vcan1", 0x100, true);
+  EXPECT_FALSE(classic.reopen());
+  EXPECT_NE(classic.last_error().find("CAN FD"), std::string::npos) << classic.last_error();
 }
 
 }  // namespace
