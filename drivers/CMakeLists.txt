@@ -9,3 +9,5 @@ target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threa
 
 # gpio/: the status lights (handgrid_drivers_gpio).
 add_subdirectory(gpio)
+# can/: the CAN output (config/handgrid.dbc over SocketCAN).
+add_subdirectory(can)

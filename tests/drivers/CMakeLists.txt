@@ -5,3 +5,5 @@ handgrid_add_test(handgrid_drivers_gpio_tests
   SOURCES gpio/light_pattern_test.cpp gpio/status_lights_config_test.cpp
           gpio/status_lights_test.cpp gpio/fake_gpio_lines.cpp
   LIBS handgrid_drivers_gpio)
+
+add_subdirectory(can)
