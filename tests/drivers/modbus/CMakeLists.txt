@@ -1,0 +1,5 @@
+# The Modbus register map (unit tests) and the server against real masters on loopback:
+# pymodbus (/usr/bin/python3), mbpoll over TCP, and RTU over a socat pty pair.
+handgrid_add_test(handgrid_modbus_map_tests
+  SOURCES register_map_test.cpp request_check_test.cpp client_allowlist_test.cpp known_state.cpp
+  LIBS handgrid_drivers_modbus)
