@@ -3,3 +3,6 @@
 handgrid_add_test(handgrid_modbus_map_tests
   SOURCES register_map_test.cpp request_check_test.cpp client_allowlist_test.cpp known_state.cpp
   LIBS handgrid_drivers_modbus)
+handgrid_add_test(handgrid_modbus_tcp_tests
+  SOURCES modbus_tcp_test.cpp known_state.cpp peer_process.cpp
+  LIBS handgrid_drivers_modbus)
