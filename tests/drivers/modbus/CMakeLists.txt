@@ -6,3 +6,6 @@ handgrid_add_test(handgrid_modbus_map_tests
 handgrid_add_test(handgrid_modbus_tcp_tests
   SOURCES modbus_tcp_test.cpp known_state.cpp peer_process.cpp
   LIBS handgrid_drivers_modbus)
+handgrid_add_test(handgrid_modbus_rtu_tests
+  SOURCES modbus_rtu_test.cpp known_state.cpp peer_process.cpp
+  LIBS handgrid_drivers_modbus)
