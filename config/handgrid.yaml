@@ -53,3 +53,38 @@ zones:
 log:
   # Live hand-position lines per second on standard output (the journal under systemd); 0 = off.
   hand_positions_hz: 10
+
+# The robot controller's link over Modbus (docs/modbus.md has the register map and wiring).
+outputs:
+  modbus:
+    tcp:
+      enabled: true
+      # Development: this machine only, on an unprivileged port. On the board set the address
+      # to 0.0.0.0 (or the robot cell's interface) and the port to 502, the Modbus standard.
+      address: 127.0.0.1
+      port: 1502
+      # Seconds a client may stay silent, or stuck in the middle of a request, before it is
+      # disconnected.
+      idle_timeout_s: 60
+      # Clients served at once.
+      max_clients: 8
+      # Who may write commands and the heartbeat: IPv4 addresses or networks, e.g.
+      # [192.168.10.5, 10.0.0.0/24]. Everyone may read; an empty list lets nobody write.
+      write_allowlist: [127.0.0.1]
+    rtu:
+      # The same registers as an RTU slave on an RS-485 serial port.
+      enabled: false
+      device: /dev/ttyS1
+      baud: 19200
+      # none, even (the Modbus default) or odd; with none the standard asks for 2 stop bits.
+      parity: even
+      stop_bits: 1
+      # This appliance's address on the line, 1 to 247.
+      slave_id: 1
+      # true: the UART driver switches the transceiver's direction (kernel RS-485 mode).
+      rs485: false
+      # Accept commands and the heartbeat from the RTU master.
+      allow_writes: true
+    # Seconds the controller may go without writing the heartbeat register, once it has
+    # written it, before the appliance reports a fault; 0 turns the check off.
+    heartbeat_timeout_s: 2

@@ -2,10 +2,12 @@
 add_library(handgrid_daemon
   config/config_schema.cpp
   daemon_setup.cpp
+  outputs/appliance_state_builder.cpp
+  outputs/outputs_runner.cpp
   pipeline/tracking_pipeline.cpp
 )
 handgrid_target_defaults(handgrid_daemon)
-target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_tracker
+target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_drivers_modbus handgrid_tracker
                       handgrid_recognition handgrid_formats
                       yaml-cpp Threads::Threads)
 

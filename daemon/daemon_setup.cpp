@@ -14,7 +14,14 @@ DaemonConfig resolve_config(const std::string& explicit_file) {
   if (!explicit_file.empty()) return load_config(explicit_file);
   const auto installed = config_dir() / "handgrid.yaml";
   if (std::filesystem::exists(installed)) return load_config(installed);
-  return DaemonConfig{};
+  // The embedded default is the development setup: the simulated replay, and Modbus TCP on this
+  // machine only, on an unprivileged port (docs/modbus.md).
+  DaemonConfig embedded;
+  embedded.modbus.tcp.enabled = true;
+  embedded.modbus.tcp.address = "127.0.0.1";
+  embedded.modbus.tcp.port = 1502;
+  embedded.modbus.tcp.write_allowlist = {"127.0.0.1"};
+  return embedded;
 }
 
 tracker::TrackerConfig tracker_config_from(const DaemonConfig& config) {
@@ -84,6 +91,7 @@ RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions&
   RecognitionSetup recognition = recognition_setup(config, recognition_description);
   description << "; " << recognition_description;
   RunningPipeline running;
+  running.recognising = recognition.model != nullptr;
   running.pipeline = std::make_unique<TrackingPipeline>(
       std::move(cameras), recording->calibration(), tracker_config_from(config), pipeline_options,
       std::move(recognition));

@@ -9,12 +9,14 @@
 
 namespace handgrid::daemon {
 
-// explicit_file empty: <config_dir>/handgrid.yaml when present, else the embedded default.
+// explicit_file empty: <config_dir>/handgrid.yaml when present, else the embedded default (which
+// also serves Modbus TCP on 127.0.0.1:1502, writable from this machine only).
 DaemonConfig resolve_config(const std::string& explicit_file);
 
 struct RunningPipeline {
   std::unique_ptr<TrackingPipeline> pipeline;
-  std::string description;  // one line for the log: source, cameras, grid
+  std::string description;   // one line for the log: source, cameras, grid
+  bool recognising = false;  // a recognition model was loaded
 };
 
 RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options);

@@ -3,9 +3,11 @@
 #include "base/command_line.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/daemon_setup.hpp"
+#include "daemon/outputs/outputs_runner.hpp"
 #include "daemon/pipeline/tracking_pipeline.hpp"
 #include "formats/format_error.hpp"
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -94,24 +96,35 @@ int run(const std::vector<std::string>& args) {
   auto pipeline = handgrid::daemon::make_pipeline(config, options);
   std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
             << "handgridd: tracking; Ctrl-C stops" << std::endl;
+  handgrid::daemon::OutputsRunner outputs(config, pipeline.recognising);
+  outputs.start();
   pipeline.pipeline->start();
 
+  // The snapshot has one reader, this thread: it hands every snapshot to the outputs at 100 Hz
+  // and prints at the configured rate.
   const double print_hz = config.hand_positions_hz;
-  const long period_ns = print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L;
-  const timespec wait{period_ns / 1'000'000'000L, period_ns % 1'000'000'000L};
+  const auto print_period =
+      std::chrono::nanoseconds(print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L);
+  const timespec wait{0, 10'000'000L};
+  auto next_print = std::chrono::steady_clock::now();
   PipelineSnapshot printed;
   int signal_number = 0;
   while (!pipeline.pipeline->finished()) {
     signal_number = sigtimedwait(&stop_signals, nullptr, &wait);
     if (signal_number > 0) break;
     const PipelineSnapshot& snapshot = pipeline.pipeline->snapshot();
-    if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed) {
+    outputs.offer(snapshot);
+    const auto now = std::chrono::steady_clock::now();
+    if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed && now >= next_print) {
       print_snapshot(snapshot, printed);
       printed = snapshot;
+      next_print = now + print_period;
     }
   }
   pipeline.pipeline->stop();
   const PipelineSnapshot& last = pipeline.pipeline->snapshot();
+  outputs.offer(last);
+  outputs.stop();
   if (print_hz > 0 && last.pairs_processed != printed.pairs_processed) {
     print_snapshot(last, printed);
   }

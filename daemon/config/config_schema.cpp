@@ -2,6 +2,8 @@
 // validation and the reference page are generated from this table.
 #include "daemon/config/daemon_config.hpp"
 
+#include "drivers/modbus/client_allowlist.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -14,7 +16,7 @@
 namespace handgrid::daemon {
 namespace {
 
-enum class KeyType { boolean, integer, number, text, path, vec3, choice, zones };
+enum class KeyType { boolean, integer, number, text, path, vec3, choice, zones, address_list };
 
 struct KeySpec {
   const char* key;
@@ -213,6 +215,171 @@ const std::vector<KeySpec>& schema() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.hand_positions_hz = n.as<double>();
        }},
+      // outputs.modbus: one block, kept together (docs/modbus.md explains each key).
+      {"outputs.modbus.tcp.enabled",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "Serve the robot controller over Modbus TCP (docs/modbus.md has the register map).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.tcp.enabled = n.as<bool>();
+       }},
+      {"outputs.modbus.tcp.address",
+       KeyType::text,
+       "0.0.0.0",
+       0,
+       0,
+       {},
+       "IPv4 address to listen on: 0.0.0.0 for every interface, 127.0.0.1 for this machine "
+       "only, or the address of the robot cell's network interface.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.tcp.address = n.as<std::string>();
+       }},
+      {"outputs.modbus.tcp.port",
+       KeyType::integer,
+       "502",
+       1,
+       65535,
+       {},
+       "TCP port. 502 is the Modbus standard (below 1024: the service needs "
+       "CAP_NET_BIND_SERVICE); the development configuration uses 1502.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.tcp.port = static_cast<std::uint16_t>(n.as<int>());
+       }},
+      {"outputs.modbus.tcp.idle_timeout_s",
+       KeyType::number,
+       "60",
+       0.1,
+       3600,
+       {},
+       "A client that sends nothing, or stops in the middle of a request, for this long is "
+       "disconnected, freeing its place for others.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.tcp.idle_timeout_us = static_cast<std::int64_t>(n.as<double>() * 1e6);
+       }},
+      {"outputs.modbus.tcp.max_clients",
+       KeyType::integer,
+       "8",
+       1,
+       64,
+       {},
+       "Clients served at once; a connection over the limit is closed at once.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.tcp.max_clients = n.as<int>();
+       }},
+      {"outputs.modbus.tcp.write_allowlist",
+       KeyType::address_list,
+       "[]",
+       0,
+       0,
+       {},
+       "Clients that may write the holding registers (commands, heartbeat), e.g. "
+       "[192.168.10.5, 10.0.0.0/24]. Writes from anyone else get exception 01; reads are "
+       "always served. Empty: nobody may write.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.tcp.write_allowlist.clear();
+         for (const auto& entry : n) c.modbus.tcp.write_allowlist.push_back(entry.Scalar());
+       }},
+      {"outputs.modbus.rtu.enabled",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "Serve the same register map as a Modbus RTU slave on a serial port (RS-485).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.enabled = n.as<bool>();
+       }},
+      {"outputs.modbus.rtu.device",
+       KeyType::text,
+       "/dev/ttyS1",
+       0,
+       0,
+       {},
+       "Serial port of the RS-485 transceiver (the board file names the UART), e.g. "
+       "/dev/ttyS1 or /dev/ttyUSB0.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.device = n.as<std::string>();
+       }},
+      {"outputs.modbus.rtu.baud",
+       KeyType::integer,
+       "19200",
+       1200,
+       921600,
+       {},
+       "Line speed in bit/s; must match the controller.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.baud = n.as<int>();
+       }},
+      {"outputs.modbus.rtu.parity",
+       KeyType::choice,
+       "even",
+       0,
+       0,
+       {"none", "even", "odd"},
+       "Parity; even is the Modbus default. With none, the standard asks for 2 stop bits.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         const auto text = n.as<std::string>();
+         c.modbus.rtu.parity = text == "none"  ? drivers::modbus::Parity::none
+                               : text == "odd" ? drivers::modbus::Parity::odd
+                                               : drivers::modbus::Parity::even;
+       }},
+      {"outputs.modbus.rtu.stop_bits",
+       KeyType::integer,
+       "1",
+       1,
+       2,
+       {},
+       "Stop bits, 1 or 2.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.stop_bits = n.as<int>();
+       }},
+      {"outputs.modbus.rtu.slave_id",
+       KeyType::integer,
+       "1",
+       1,
+       247,
+       {},
+       "This appliance's address on the RS-485 line; requests for other addresses are ignored.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.slave_id = n.as<int>();
+       }},
+      {"outputs.modbus.rtu.rs485",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "Ask the UART driver to switch the transceiver's direction with RTS (kernel RS-485 "
+       "mode). Leave false for transceivers that switch by themselves; the daemon reports a "
+       "UART whose driver cannot.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.rs485 = n.as<bool>();
+       }},
+      {"outputs.modbus.rtu.allow_writes",
+       KeyType::boolean,
+       "true",
+       0,
+       0,
+       {},
+       "Accept commands and the heartbeat from the RTU master (the line is wired to the "
+       "controller alone); false answers writes with exception 01.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.rtu.allow_writes = n.as<bool>();
+       }},
+      {"outputs.modbus.heartbeat_timeout_s",
+       KeyType::number,
+       "2",
+       0,
+       60,
+       {},
+       "Once the controller has written the heartbeat register, it must write it again within "
+       "this time or fault_heartbeat_lost is raised; 0 turns the check off.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.modbus.heartbeat_timeout_us = static_cast<std::int64_t>(n.as<double>() * 1e6);
+       }},
   };
   return keys;
 }
@@ -235,6 +402,8 @@ const char* type_name(const KeySpec& spec) {
       return "one of";
     case KeyType::zones:
       return "list of zones";
+    case KeyType::address_list:
+      return "list of IPv4 addresses or networks";
   }
   return "value";
 }
@@ -316,6 +485,17 @@ std::string check_value(const KeySpec& spec, const YAML::Node& node) {
             return which + " '" + zone["name"].Scalar() + "': min is above max on axis " +
                    "xyz"[k] + " (expected min <= max)";
           }
+        }
+      }
+      return "";
+    case KeyType::address_list:
+      if (!node.IsSequence()) return "not a list (" + expected + ", e.g. [192.168.1.0/24])";
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        if (!node[i].IsScalar() || !drivers::modbus::parse_allow_rule(node[i].Scalar())) {
+          return "entry " + std::to_string(i + 1) + " '" +
+                 (node[i].IsScalar() ? node[i].Scalar() : std::string("?")) +
+                 "' is not an IPv4 address or network (expected e.g. 192.168.1.20 or "
+                 "192.168.1.0/24)";
         }
       }
       return "";

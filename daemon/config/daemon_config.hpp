@@ -1,6 +1,7 @@
 // The daemon's configuration: typed values, filled from the schema in config_schema.cpp.
 #pragma once
 
+#include "drivers/modbus/modbus_server.hpp"
 #include "formats/zones_file.hpp"
 
 #include <opencv2/core.hpp>
@@ -43,6 +44,9 @@ struct DaemonConfig {
   };
 
   double hand_positions_hz = 10.0;
+
+  // outputs.modbus: the Modbus TCP server and RTU slave for the robot controller (docs/modbus.md).
+  drivers::modbus::ServerOptions modbus;
 };
 
 struct ConfigProblem {

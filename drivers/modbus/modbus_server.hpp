@@ -39,7 +39,7 @@ struct RtuOptions {
 struct ServerOptions {
   TcpOptions tcp;
   RtuOptions rtu;
-  std::int64_t heartbeat_timeout_us = 0;  // 0: the heartbeat is not monitored
+  std::int64_t heartbeat_timeout_us = 2'000'000;  // 0: the heartbeat is not monitored
 };
 
 struct ServerCounters {

@@ -1,0 +1,68 @@
+// Health follows the fault bits: anything that makes the hands untrustworthy is a fault, anything
+// that leaves them trustworthy but reduced is degraded.
+#include "daemon/outputs/appliance_state_builder.hpp"
+
+namespace handgrid::daemon {
+namespace {
+
+void copy_hand(const HandSnapshot& from, std::uint64_t steps_at_reset, bool tracking_enabled,
+               drivers::HandState& to) {
+  // A disabled tracker reports no hands, so a robot cannot act on stale positions.
+  to.valid = tracking_enabled && from.valid;
+  for (int axis = 0; axis < 3; ++axis) {
+    to.position_m[axis] = from.position_m[axis];
+    to.velocity_m_s[axis] = from.velocity_m_s[axis];
+  }
+  to.action_decided = from.recognition.decided;
+  to.action = from.recognition.action;
+  to.action_confidence = from.recognition.confidence;
+  const std::uint64_t steps = from.recognition.steps_completed > steps_at_reset
+                                  ? from.recognition.steps_completed - steps_at_reset
+                                  : 0;
+  to.steps_completed = static_cast<std::uint32_t>(steps);
+  to.last_step = steps > 0 ? from.recognition.last_step : Action::idle;
+}
+
+}  // namespace
+
+drivers::ApplianceState appliance_state_from(const PipelineSnapshot& snapshot,
+                                             const OutputsCondition& condition) {
+  drivers::ApplianceState state;
+  state.tracking_enabled = condition.tracking_enabled;
+  state.frame_counter = static_cast<std::uint32_t>(snapshot.pairs_processed);
+  state.frame_rate_hz = snapshot.fps;
+  state.t_us = snapshot.t_us;
+  state.task_model = condition.task_model;
+  copy_hand(snapshot.left, condition.left_steps_at_reset, condition.tracking_enabled, state.left);
+  copy_hand(snapshot.right, condition.right_steps_at_reset, condition.tracking_enabled,
+            state.right);
+
+  std::uint16_t faults = 0;
+  if (!condition.tracking_enabled) faults |= drivers::fault_tracking_disabled;
+  if (condition.tracking_stalled) faults |= drivers::fault_tracking_stalled;
+  if (condition.heartbeat_lost) faults |= drivers::fault_heartbeat_lost;
+  if (condition.camera_degraded) faults |= drivers::fault_camera_degraded;
+  if (condition.output_failed) faults |= drivers::fault_output;
+  if (!condition.recognition_running) faults |= drivers::fault_recognition_off;
+  state.fault_bits = faults;
+
+  const bool untrustworthy =
+      (faults & (drivers::fault_tracking_disabled | drivers::fault_tracking_stalled |
+                 drivers::fault_heartbeat_lost)) != 0;
+  const bool reduced = condition.camera_degraded || condition.output_failed ||
+                       (condition.recognition_expected && !condition.recognition_running);
+  if (condition.stopping) {
+    state.health = drivers::Health::stopping;
+  } else if (snapshot.pairs_processed == 0) {
+    state.health = drivers::Health::booting;
+  } else if (untrustworthy) {
+    state.health = drivers::Health::fault;
+  } else if (reduced) {
+    state.health = drivers::Health::degraded;
+  } else {
+    state.health = drivers::Health::running;
+  }
+  return state;
+}
+
+}  // namespace handgrid::daemon

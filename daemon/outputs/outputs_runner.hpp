@@ -1,0 +1,63 @@
+// The outputs' own thread: at its own rate it takes the latest snapshot the main thread offered,
+// applies the controller's commands, builds the ApplianceState and publishes it to the outputs
+// (Modbus). Nothing here can hold up the tracking loop: offer() only swaps a buffer, and every
+// output serves its clients in its own threads.
+#pragma once
+
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/outputs/appliance_state_builder.hpp"
+#include "daemon/outputs/command_queue.hpp"
+#include "daemon/pipeline/snapshot_buffer.hpp"
+#include "drivers/modbus/modbus_server.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace handgrid::daemon {
+
+class OutputsRunner {
+ public:
+  // recognising: whether the pipeline runs the recogniser (RunningPipeline::recognising).
+  OutputsRunner(const DaemonConfig& config, bool recognising);
+  ~OutputsRunner();
+  OutputsRunner(const OutputsRunner&) = delete;
+  OutputsRunner& operator=(const OutputsRunner&) = delete;
+
+  // Opens the outputs; one that cannot open is reported on stderr and raises fault_output, and
+  // tracking goes on without it.
+  void start();
+  // Publishes the stopping state, then closes the outputs.
+  void stop();
+  // From the one thread that reads the pipeline's snapshot.
+  void offer(const PipelineSnapshot& snapshot);
+
+ private:
+  void run();
+  void step(std::int64_t now_us);
+  void apply(const drivers::ControllerCommand& command, const PipelineSnapshot& snapshot);
+
+  const DaemonConfig config_;
+  CommandQueue commands_;
+  std::unique_ptr<drivers::modbus::ModbusServer> modbus_;
+  SnapshotBuffer<PipelineSnapshot> offered_;
+
+  // Runner thread only.
+  OutputsCondition condition_;
+  bool modbus_failed_ = false;
+  bool heartbeat_seen_ = false;
+  std::uint64_t last_pairs_ = 0;
+  std::int64_t last_pair_change_us_ = 0;
+  std::uint64_t last_drops_ = 0;
+  std::int64_t last_drop_us_ = -1;
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace handgrid::daemon
