@@ -12,6 +12,7 @@ handgrid_add_test(handgrid_modbus_rtu_tests
 # The daemon's outputs: its ApplianceState, and handgridd itself served to real masters (needs
 # the embedded recording and model the build renders and trains).
 handgrid_add_test(handgrid_modbus_daemon_tests
-  SOURCES appliance_state_builder_test.cpp modbus_daemon_test.cpp peer_process.cpp
+  SOURCES appliance_state_builder_test.cpp modbus_config_test.cpp modbus_daemon_test.cpp
+          peer_process.cpp
   LIBS handgrid_daemon)
 add_dependencies(handgrid_modbus_daemon_tests handgridd)
