@@ -27,6 +27,7 @@ namespace {
 
 constexpr std::size_t kMbapLength = 7;
 constexpr int kPollCapMs = 1000;
+constexpr int kFramesPerRound = 8;
 
 struct Client {
   int fd = -1;
@@ -137,7 +138,9 @@ void TcpEndpoint::serve() {
       const short events = fds[i + 2].revents;
       bool keep = true;
       if (events & (POLLIN | POLLHUP | POLLERR)) {
-        while (keep) {
+        // A client streaming requests is answered a few at a time, between the others' turns.
+        int frames_this_round = 0;
+        while (keep && frames_this_round < kFramesPerRound) {
           std::size_t wanted = frame_length(client);
           if (wanted == 0) {
             served_.counters.malformed_frames++;
@@ -159,6 +162,7 @@ void TcpEndpoint::serve() {
               keep = handler.handle(ctx.get(), client.frame.data(), static_cast<int>(wanted),
                                     client.may_write, false);
               client.filled = 0;
+              ++frames_this_round;
             }
           }
         }

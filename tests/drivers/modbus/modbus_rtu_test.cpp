@@ -116,6 +116,22 @@ TEST_F(ModbusRtu, WritesAreRefusedWhenTheLineMayNotWrite) {
   EXPECT_TRUE(sink_.commands().empty());
 }
 
+TEST_F(ModbusRtu, Rs485ModeOnAPortWhoseDriverCannotIsReported) {
+  ServerOptions options;
+  options.rtu.enabled = true;
+  options.rtu.device = slave_end_;
+  options.rtu.rs485 = true;  // a pty has no RS-485 mode
+  auto server = make_modbus_server(options, sink_);
+  try {
+    server->start();
+    FAIL() << "started in RS-485 mode on a pty";
+  } catch (const ModbusError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not support kernel RS-485 mode"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("outputs.modbus.rtu.rs485"), std::string::npos);
+  }
+}
+
 TEST(ModbusRtuPort, AMissingDeviceIsReportedWithWhatToCheck) {
   test::RecordingSink sink;
   ServerOptions options;
