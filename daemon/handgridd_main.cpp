@@ -3,6 +3,7 @@
 #include "base/command_line.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/daemon_setup.hpp"
+#include "daemon/outputs/outputs_runner.hpp"
 #include "daemon/pipeline/tracking_pipeline.hpp"
 #include "daemon/systemd/service_notifier.hpp"
 #include "formats/format_error.hpp"
@@ -96,6 +97,8 @@ int run(const std::vector<std::string>& args) {
   auto pipeline = handgrid::daemon::make_pipeline(config, options);
   std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
             << "handgridd: tracking; Ctrl-C stops" << std::endl;
+  handgrid::daemon::OutputsRunner outputs(config, pipeline.recognising);
+  outputs.start();
   pipeline.pipeline->start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units
   // that wait for us only then.
@@ -103,9 +106,13 @@ int run(const std::vector<std::string>& args) {
   systemd.ready();
   systemd.status("tracking: " + pipeline.description);
 
+  // The snapshot has one reader, this thread: it hands every snapshot to the outputs at 100 Hz
+  // and prints at the configured rate.
   const double print_hz = config.hand_positions_hz;
-  const long period_ns = print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L;
-  const timespec wait{period_ns / 1'000'000'000L, period_ns % 1'000'000'000L};
+  const auto print_period =
+      std::chrono::nanoseconds(print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L);
+  const timespec wait{0, 10'000'000L};
+  auto next_print = std::chrono::steady_clock::now();
   PipelineSnapshot printed;
   std::uint64_t watched_pairs = 0;
   int signal_number = 0;
@@ -121,14 +128,19 @@ int run(const std::vector<std::string>& args) {
                            std::chrono::steady_clock::now().time_since_epoch())
                            .count());
     }
-    if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed) {
+    outputs.offer(snapshot);
+    const auto now = std::chrono::steady_clock::now();
+    if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed && now >= next_print) {
       print_snapshot(snapshot, printed);
       printed = snapshot;
+      next_print = now + print_period;
     }
   }
   systemd.stopping();
   pipeline.pipeline->stop();
   const PipelineSnapshot& last = pipeline.pipeline->snapshot();
+  outputs.offer(last);
+  outputs.stop();
   if (print_hz > 0 && last.pairs_processed != printed.pairs_processed) {
     print_snapshot(last, printed);
   }

@@ -7,3 +7,4 @@ handgrid_add_test(handgrid_drivers_gpio_tests
   LIBS handgrid_drivers_gpio)
 
 add_subdirectory(can)
+add_subdirectory(modbus)
