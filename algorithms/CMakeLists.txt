@@ -9,3 +9,4 @@ target_link_libraries(handgrid_algorithms PUBLIC opencv_core opencv_imgproc open
                       opencv_video Eigen3::Eigen)
 add_subdirectory(tracker)
 add_subdirectory(recognition)
+add_subdirectory(calibration)

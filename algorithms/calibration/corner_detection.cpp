@@ -1,0 +1,55 @@
+// cv::findChessboardCorners then cv::cornerSubPix; the refinement window follows the board's size
+// in the image because a fixed 11x11 window straddles corners on a distant board.
+#include "algorithms/calibration/corner_detection.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace handgrid::calibration {
+
+namespace {
+
+double min_corner_spacing_px(const std::vector<cv::Point2f>& corners, const BoardSpec& board) {
+  double spacing = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < board.inner_rows; ++r) {
+    for (int c = 0; c < board.inner_cols; ++c) {
+      const cv::Point2f p = corners[static_cast<std::size_t>(r * board.inner_cols + c)];
+      if (c + 1 < board.inner_cols) {
+        spacing = std::min(
+            spacing, cv::norm(corners[static_cast<std::size_t>(r * board.inner_cols + c + 1)] - p));
+      }
+      if (r + 1 < board.inner_rows) {
+        spacing = std::min(
+            spacing,
+            cv::norm(corners[static_cast<std::size_t>((r + 1) * board.inner_cols + c)] - p));
+      }
+    }
+  }
+  return spacing;
+}
+
+}  // namespace
+
+BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board) {
+  BoardDetection detection;
+  std::vector<cv::Point2f> corners;
+  const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
+  if (!cv::findChessboardCorners(gray, board.pattern_size(), corners, flags)) return detection;
+
+  const double spacing_px = min_corner_spacing_px(corners, board);
+  const int half_window = std::clamp(static_cast<int>(spacing_px * 0.4), 2, 11);
+  cv::cornerSubPix(gray, corners, cv::Size(half_window, half_window), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 40, 0.001));
+  detection.found = true;
+  detection.corners = std::move(corners);
+  const cv::Scalar sharpness =
+      cv::estimateChessboardSharpness(gray, board.pattern_size(), detection.corners);
+  detection.edge_width_px = sharpness[0];
+  detection.contrast_grey = sharpness[2] - sharpness[1];
+  return detection;
+}
+
+}  // namespace handgrid::calibration

@@ -1,0 +1,7 @@
+# Calibration: OpenCV's real stereo sample photographs (opencv-doc), the simulated workbench's
+# rendered boards with known truth, and synthetic corner sets for the verdicts.
+handgrid_add_test(handgrid_calibration_tests
+  SOURCES
+    calibration_photos_test.cpp
+  LIBS handgrid_calibration opencv_imgcodecs
+)
