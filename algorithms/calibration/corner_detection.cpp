@@ -1,5 +1,7 @@
-// cv::findChessboardCorners then cv::cornerSubPix; the refinement window follows the board's size
-// in the image because a fixed 11x11 window straddles corners on a distant board.
+// The classic detector refined by cv::cornerSubPix first: it is fast and, on OpenCV's sample
+// photographs, the more accurate. Its refinement window follows the board's size in the image
+// because a fixed 11x11 window straddles corners on a distant board. cv::findChessboardCornersSB
+// (sub-pixel by itself) is the fallback for rotated, foreshortened boards the classic one misses.
 #include "algorithms/calibration/corner_detection.hpp"
 
 #include <opencv2/calib3d.hpp>
@@ -36,13 +38,17 @@ double min_corner_spacing_px(const std::vector<cv::Point2f>& corners, const Boar
 BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board) {
   BoardDetection detection;
   std::vector<cv::Point2f> corners;
-  const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
-  if (!cv::findChessboardCorners(gray, board.pattern_size(), corners, flags)) return detection;
-
-  const double spacing_px = min_corner_spacing_px(corners, board);
-  const int half_window = std::clamp(static_cast<int>(spacing_px * 0.4), 2, 11);
-  cv::cornerSubPix(gray, corners, cv::Size(half_window, half_window), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 40, 0.001));
+  const int flags =
+      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK;
+  if (cv::findChessboardCorners(gray, board.pattern_size(), corners, flags)) {
+    const double spacing_px = min_corner_spacing_px(corners, board);
+    const int half_window = std::clamp(static_cast<int>(spacing_px * 0.5), 2, 11);
+    cv::cornerSubPix(gray, corners, cv::Size(half_window, half_window), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 40, 0.001));
+  } else if (!cv::findChessboardCornersSB(gray, board.pattern_size(), corners,
+                                          cv::CALIB_CB_NORMALIZE_IMAGE)) {
+    return detection;
+  }
   detection.found = true;
   detection.corners = std::move(corners);
   const cv::Scalar sharpness =

@@ -18,8 +18,8 @@ struct BoardDetection {
   double contrast_grey = 0.0;  // white minus black level on the board's edges
 };
 
-// gray: CV_8UC1. Detection on the image itself, then cv::cornerSubPix with a window a little under
-// half the corner spacing so that it never reaches a neighbouring corner.
+// gray: CV_8UC1. The classic detector refined by cv::cornerSubPix with a window half the corner
+// spacing wide on each side, else the sector-based detector (sub-pixel by itself).
 BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board);
 
 }  // namespace handgrid::calibration

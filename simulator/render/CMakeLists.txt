@@ -1,6 +1,8 @@
 # Two-camera renderer of the simulated workbench: rig placement, scene primitives, ray casting.
 add_library(handgrid_sim_render STATIC
   arm_model.cpp
+  calibration_board.cpp
+  calibration_views.cpp
   camera_rays.cpp
   camera_rig.cpp
   hand_model.cpp

@@ -71,6 +71,16 @@ void accumulate_tile(const CameraRays& rays, int tile, const cv::Mat& source, cv
 
 }  // namespace
 
+cv::Mat render_radiance(const CameraRays& rays, const SceneGeometry& scene, const Lighting& light,
+                        bool contact_shadows) {
+  const TileBins bins = bin_scene(scene, rays, light, contact_shadows);
+  cv::Mat radiance(rays.height, rays.width, CV_32FC3);
+  for (int t = 0; t < static_cast<int>(rays.tiles.size()); ++t) {
+    render_tile(rays, {&scene, &bins, &light}, t, radiance, nullptr);
+  }
+  return radiance;
+}
+
 WorkbenchRenderer::WorkbenchRenderer(const RigCalibration& rig, const WorkbenchLayout& layout,
                                      const RenderOptions& options)
     : rig_(rig), options_(options), scene_(layout, options) {

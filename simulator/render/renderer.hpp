@@ -3,6 +3,7 @@
 
 #include "algorithms/geometry/camera_model.hpp"
 #include "simulator/render/camera_rays.hpp"
+#include "simulator/render/lighting.hpp"
 #include "simulator/render/render_options.hpp"
 #include "simulator/render/scene.hpp"
 #include "simulator/workbench_layout.hpp"
@@ -19,6 +20,11 @@ struct RenderedView {
   cv::Mat bgr;    // CV_8UC3, what the camera delivers
   cv::Mat label;  // CV_8UC1, PixelLabel of the nearest surface at the frame time
 };
+
+// Linear RGB radiance (CV_32FC3) of one scene instant through `rays`, before the sensor model;
+// for renders that compose their own scene (the calibration board views).
+cv::Mat render_radiance(const CameraRays& rays, const SceneGeometry& scene, const Lighting& light,
+                        bool contact_shadows);
 
 class WorkbenchRenderer {
  public:

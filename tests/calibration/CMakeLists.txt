@@ -3,5 +3,6 @@
 handgrid_add_test(handgrid_calibration_tests
   SOURCES
     calibration_photos_test.cpp
-  LIBS handgrid_calibration opencv_imgcodecs
+    calibration_sim_test.cpp
+  LIBS handgrid_calibration handgrid_sim_render opencv_imgcodecs
 )

@@ -25,21 +25,23 @@ std::string numbered(const char* side, int index) {
   return name;
 }
 
-TEST(CalibrationPhotos, LeftCameraReachesSubPixelRms) {
+TEST(CalibrationPhotos, LeftCameraMatchesOpenCvSample) {
   const BoardSpec board{9, 6, 0.025};
   IntrinsicSession session(board, {640, 480});
   for (int i = 1; i <= 14; ++i) {
     if (i == 10) continue;  // the sample set has no left10/right10
     const ViewOutcome outcome = session.offer(sample(numbered("left", i)), numbered("left", i));
-    std::printf("%s %s edge %.2f\n", outcome.name.c_str(), view_rejection_text(outcome.rejection),
-                outcome.edge_width_px);
+    EXPECT_EQ(outcome.rejection, ViewRejection::none) << outcome.name;
   }
   const IntrinsicReport report = session.finish();
   ASSERT_TRUE(report.fit);
-  std::printf("rms %.3f fx %.1f fy %.1f cx %.1f cy %.1f\n", report.fit->rms_px, report.fit->K(0, 0),
-              report.fit->K(1, 1), report.fit->K(0, 2), report.fit->K(1, 2));
-  for (auto& r : report.verdict.reasons) std::printf("%s\n", r.c_str());
-  EXPECT_LT(report.fit->rms_px, 0.5);
+  // OpenCV's calibration sample reports 0.39 px and fx = fy = 535.9 for these views
+  // (left_intrinsics.yml beside them, fitted with a fixed aspect ratio and k3).
+  EXPECT_LT(report.fit->rms_px, 0.4);
+  EXPECT_NEAR(report.fit->K(0, 0), 535.9, 0.01 * 535.9);
+  EXPECT_NEAR(report.fit->K(1, 1), 535.9, 0.01 * 535.9);
+  EXPECT_NEAR(report.fit->K(0, 2), 342.3, 5.0);
+  EXPECT_NEAR(report.fit->K(1, 2), 235.6, 5.0);
 }
 
 }  // namespace
