@@ -25,5 +25,10 @@ int run_bench(const Arguments& args);
 int run_train(const Arguments& args);
 int run_evaluate(const Arguments& args);
 int run_decode(const Arguments& args);
+int run_calibrate(const Arguments& args);
+int run_calibrate_intrinsics(const Arguments& args);
+int run_calibrate_extrinsics(const Arguments& args);
+int run_calibrate_check(const Arguments& args);
+int run_calibrate_simulate(const Arguments& args);
 
 }  // namespace handgrid::cli

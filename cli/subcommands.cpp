@@ -19,6 +19,8 @@ const std::vector<Subcommand>& subcommands() {
        run_evaluate},
       {"decode", "decode both hands' assembly steps from track.csv with a trained model",
        run_decode},
+      {"calibrate", "calibrate the cameras after mounting: intrinsics, extrinsics, check",
+       run_calibrate},
   };
   return table;
 }
