@@ -27,7 +27,7 @@ const Step kSteps[] = {
 
 std::string usage() {
   std::string text =
-      "usage: handgrid calibrate STEP [options]   (handgrid calibrate STEP --help)\n\n"
+      "Usage: handgrid calibrate STEP [options]   (handgrid calibrate STEP --help)\n\n"
       "Calibrates the two cameras after mounting, in this order (docs/installation.md):\n";
   for (const Step& step : kSteps) {
     text += "  " + std::string(step.name) + std::string(12 - std::string(step.name).size(), ' ') +

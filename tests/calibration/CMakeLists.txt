@@ -8,3 +8,10 @@ handgrid_add_test(handgrid_calibration_tests
     calibration_verdict_test.cpp
   LIBS handgrid_calibration handgrid_sim_render opencv_imgcodecs
 )
+
+handgrid_add_test(handgrid_calibration_cli_tests
+  SOURCES calibration_cli_test.cpp
+  LIBS opencv_core
+)
+# The program under test must be built before the tests run.
+add_dependencies(handgrid_calibration_cli_tests handgrid)
