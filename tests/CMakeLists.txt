@@ -40,6 +40,7 @@ add_subdirectory(cli)
 add_subdirectory(tracking)
 add_subdirectory(recognition)
 add_subdirectory(tree)
+add_subdirectory(calibration)
 add_subdirectory(packaging)
 add_subdirectory(fuzz)
 # The test VM boots the host's x86-64 kernel; a cross build's binaries cannot run in it.

@@ -1,0 +1,17 @@
+# Calibration: OpenCV's real stereo sample photographs (opencv-doc), the simulated workbench's
+# rendered boards with known truth, and synthetic corner sets for the verdicts.
+handgrid_add_test(handgrid_calibration_tests
+  SOURCES
+    calibration_aiming_test.cpp
+    calibration_photos_test.cpp
+    calibration_sim_test.cpp
+    calibration_verdict_test.cpp
+  LIBS handgrid_calibration handgrid_sim_render opencv_imgcodecs
+)
+
+handgrid_add_test(handgrid_calibration_cli_tests
+  SOURCES calibration_cli_test.cpp
+  LIBS opencv_core
+)
+# The program under test must be built before the tests run.
+add_dependencies(handgrid_calibration_cli_tests handgrid)
