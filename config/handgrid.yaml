@@ -88,3 +88,29 @@ outputs:
     # Seconds the controller may go without writing the heartbeat register, once it has
     # written it, before the appliance reports a fault; 0 turns the check off.
     heartbeat_timeout_s: 2
+  can:
+    # Hand positions, actions and status on CAN, commands from the controller; every frame and
+    # signal is in config/handgrid.dbc (installed as share/handgrid/handgrid.dbc), docs/can.md.
+    enabled: false
+    # SocketCAN interface; bring it up with restart-ms so the bus recovers from bus-off:
+    #   ip link set can0 type can bitrate 500000 restart-ms 100 && ip link set can0 up
+    interface: can0
+    # Identifier of HG_Status; the others follow at their offsets (the DBC is written for 256).
+    id_base: 256
+    fd: false
+  lights:
+    # The status lights on GPIO (patterns: docs/lights.md). The board file names the chip and
+    # lines; this development host has none.
+    enabled: false
+    # stack: green/amber/red lamps; rgb: one light with red, green and blue channels.
+    kind: stack
+    chip: handgrid-sim
+    # Each lamp's line: an offset on the chip, or a line name.
+    green: light-running
+    amber: light-degraded
+    red: light-fault
+    blue: light-degraded
+    # true when a lamp lights with its pin low (relay boards).
+    active_low: false
+    slow_blink_ms: 1000
+    fast_blink_ms: 250

@@ -12,7 +12,8 @@ add_library(handgrid_daemon
   systemd/service_notifier.cpp
 )
 handgrid_target_defaults(handgrid_daemon)
-target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_drivers_modbus handgrid_tracker
+target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_drivers_modbus
+                      handgrid_can handgrid_drivers_gpio handgrid_tracker
                       handgrid_recognition handgrid_formats
                       yaml-cpp Threads::Threads)
 

@@ -10,11 +10,19 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
 namespace handgrid::daemon {
 namespace {
+
+// A lamp's line in the configuration is its offset (all digits) or its line name.
+void set_lamp_line(drivers::LineSpec& line, const std::string& text) {
+  const bool is_offset = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  line.offset = is_offset ? std::optional<unsigned>(std::stoul(text)) : std::nullopt;
+  line.line_name = is_offset ? std::string() : text;
+}
 
 enum class KeyType { boolean, integer, number, text, path, vec3, choice, zones, address_list };
 
@@ -380,6 +388,152 @@ const std::vector<KeySpec>& schema() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.modbus.heartbeat_timeout_us = static_cast<std::int64_t>(n.as<double>() * 1e6);
        }},
+      {"outputs.can.enabled",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "Send hand positions, actions and status on CAN and take the controller's commands "
+       "(frames and signals: config/handgrid.dbc, docs/can.md).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.can.enabled = n.as<bool>();
+       }},
+      {"outputs.can.interface",
+       KeyType::text,
+       "can0",
+       0,
+       0,
+       {},
+       "SocketCAN interface. handgridd opens it when it appears and again after it goes down; "
+       "set it up with restart-ms for bus-off recovery (docs/can.md).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.can.interface = n.as<std::string>();
+       }},
+      {"outputs.can.id_base",
+       KeyType::integer,
+       "256",
+       0,
+       2028,
+       {},
+       "Identifier of HG_Status; every other frame is this plus its offset in "
+       "config/handgrid.dbc, which is written for 256 (0x100).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.can.id_base = n.as<std::uint32_t>();
+       }},
+      {"outputs.can.fd",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "Send CAN FD frames (same identifiers and payloads); the interface must be in FD mode.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.can.fd = n.as<bool>();
+       }},
+      {"outputs.lights.enabled",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "Drive the status lights on GPIO lines (docs/lights.md). Off in the embedded replay, "
+       "which has no GPIO.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.lights_enabled = n.as<bool>();
+       }},
+      {"outputs.lights.kind",
+       KeyType::choice,
+       "stack",
+       0,
+       0,
+       {"stack", "rgb"},
+       "`stack`: a green/amber/red stack light; `rgb`: one RGB light (red, green, blue channels).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.lights.kind =
+             n.as<std::string>() == "rgb" ? drivers::LightKind::rgb : drivers::LightKind::stack;
+       }},
+      {"outputs.lights.chip",
+       KeyType::text,
+       "handgrid-sim",
+       0,
+       0,
+       {},
+       "GPIO chip of every lamp: path, name, label or number (`gpiodetect` lists them); the "
+       "board file gives the board's. Empty with line names: every chip is searched.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.lights_chip = n.as<std::string>();
+       }},
+      {"outputs.lights.green",
+       KeyType::text,
+       "light-running",
+       0,
+       0,
+       {},
+       "The green lamp's line: its offset on the chip (a number) or its line name.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         set_lamp_line(c.lights.green, n.as<std::string>());
+       }},
+      {"outputs.lights.amber",
+       KeyType::text,
+       "light-degraded",
+       0,
+       0,
+       {},
+       "The amber lamp's line: its offset on the chip (a number) or its line name.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         set_lamp_line(c.lights.amber, n.as<std::string>());
+       }},
+      {"outputs.lights.red",
+       KeyType::text,
+       "light-fault",
+       0,
+       0,
+       {},
+       "The red lamp's line: its offset on the chip (a number) or its line name.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         set_lamp_line(c.lights.red, n.as<std::string>());
+       }},
+      {"outputs.lights.blue",
+       KeyType::text,
+       "light-degraded",
+       0,
+       0,
+       {},
+       "The blue lamp's line: its offset on the chip (a number) or its line name.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         set_lamp_line(c.lights.blue, n.as<std::string>());
+       }},
+      {"outputs.lights.active_low",
+       KeyType::boolean,
+       "false",
+       0,
+       0,
+       {},
+       "The lamps light when their pins are low (e.g. relay modules); the kernel inverts.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.lights_active_low = n.as<bool>();
+       }},
+      {"outputs.lights.slow_blink_ms",
+       KeyType::integer,
+       "1000",
+       100,
+       10000,
+       {},
+       "Period of the slow blink (booting, one or no hand, output fault).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.lights.blink.slow_ms = n.as<int>();
+       }},
+      {"outputs.lights.fast_blink_ms",
+       KeyType::integer,
+       "250",
+       40,
+       5000,
+       {},
+       "Period of the fast blink (controller heartbeat lost).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.lights.blink.fast_ms = n.as<int>();
+       }},
   };
   return keys;
 }
@@ -594,6 +748,15 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::p
   }
   if (!problems.empty()) throw ConfigError(file_name, std::move(problems));
   return config;
+}
+
+drivers::StatusLightsConfig status_lights_config(const DaemonConfig& config) {
+  drivers::StatusLightsConfig lights = config.lights;
+  for (drivers::LineSpec* lamp : {&lights.green, &lights.amber, &lights.red, &lights.blue}) {
+    lamp->chip = config.lights_chip;
+    lamp->active_low = config.lights_active_low;
+  }
+  return lights;
 }
 
 DaemonConfig load_config(const std::filesystem::path& file) {

@@ -1,6 +1,8 @@
 // The daemon's configuration: typed values, filled from the schema in config_schema.cpp.
 #pragma once
 
+#include "drivers/can/can_output_config.hpp"
+#include "drivers/gpio/status_lights_config.hpp"
 #include "drivers/modbus/modbus_server.hpp"
 #include "formats/zones_file.hpp"
 
@@ -14,6 +16,17 @@
 namespace handgrid::daemon {
 
 enum class CameraBackend { replay };
+
+// The lamps' lines by name, as the development host's and the test VM's gpio-sim chip names
+// them (board/x86-dev-host.yaml).
+inline drivers::StatusLightsConfig default_lights() {
+  drivers::StatusLightsConfig lights;
+  lights.green.line_name = "light-running";
+  lights.amber.line_name = "light-degraded";
+  lights.red.line_name = "light-fault";
+  lights.blue.line_name = "light-degraded";
+  return lights;
+}
 
 struct DaemonConfig {
   std::filesystem::path source;  // file the values came from; empty for the embedded default
@@ -47,6 +60,14 @@ struct DaemonConfig {
 
   // outputs.modbus: the Modbus TCP server and RTU slave for the robot controller (docs/modbus.md).
   drivers::modbus::ServerOptions modbus;
+  // outputs.can: frames of config/handgrid.dbc on SocketCAN (docs/can.md).
+  drivers::CanOutputConfig can;
+  // outputs.lights: the status lights on GPIO (docs/lights.md). The chip and polarity keys
+  // apply to every lamp; status_lights_config() puts them into each lamp's line.
+  bool lights_enabled = false;
+  drivers::StatusLightsConfig lights = default_lights();
+  std::string lights_chip = "handgrid-sim";
+  bool lights_active_low = false;
 };
 
 struct ConfigProblem {
@@ -65,6 +86,9 @@ class ConfigError : public std::runtime_error {
  private:
   std::vector<ConfigProblem> problems_;
 };
+
+// `lights` with the chip and polarity every lamp shares.
+drivers::StatusLightsConfig status_lights_config(const DaemonConfig& config);
 
 // Reads and validates a YAML file; relative paths in it are relative to the file's folder.
 DaemonConfig load_config(const std::filesystem::path& file);

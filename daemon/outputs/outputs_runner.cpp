@@ -32,6 +32,7 @@ OutputsRunner::OutputsRunner(const DaemonConfig& config, bool recognising) : con
   if (config.modbus.tcp.enabled || config.modbus.rtu.enabled) {
     modbus_ = drivers::modbus::make_modbus_server(config.modbus, commands_);
   }
+  if (config.can.enabled) can_ = drivers::make_can_output(config.can, commands_);
 }
 
 OutputsRunner::~OutputsRunner() { stop(); }
@@ -54,6 +55,24 @@ void OutputsRunner::start() {
       modbus_failed_ = true;
     }
   }
+  if (can_) {
+    can_->start();
+    log_line("CAN on " + config_.can.interface + ", identifiers from " +
+             std::to_string(config_.can.id_base) + " (config/handgrid.dbc)");
+  }
+  if (config_.lights_enabled) {
+    try {
+      gpio_ = drivers::make_gpiod_lines("handgridd");
+      lights_ = std::make_unique<drivers::StatusLights>(*gpio_, status_lights_config(config_));
+      lights_->start();
+      log_line("status lights on GPIO chip " + config_.lights_chip + " (docs/lights.md)");
+    } catch (const drivers::GpioError& e) {
+      std::fprintf(stderr, "handgridd: %s; tracking goes on without the status lights\n", e.what());
+      lights_.reset();
+      gpio_.reset();
+      lights_failed_ = true;
+    }
+  }
   thread_ = std::thread([this] { run(); });
 }
 
@@ -66,6 +85,9 @@ void OutputsRunner::stop() {
   wake_.notify_all();
   thread_.join();
   if (modbus_) modbus_->stop();
+  // Outputs go to their safe state: the last status frame says stopping, the lamps go dark.
+  if (can_) can_->stop();
+  if (lights_) lights_->stop();
 }
 
 void OutputsRunner::offer(const PipelineSnapshot& snapshot) {
@@ -110,8 +132,13 @@ void OutputsRunner::step(std::int64_t now) {
                             : "controller heartbeat back");
   }
   condition_.heartbeat_lost = heartbeat_lost;
-  condition_.output_failed = modbus_failed_ || (modbus_ && modbus_->counters().rtu_port_failed);
-  if (modbus_) modbus_->publish(appliance_state_from(snapshot, condition_));
+  condition_.output_failed = modbus_failed_ || lights_failed_ ||
+                             (modbus_ && modbus_->counters().rtu_port_failed) ||
+                             (can_ && can_->status().fault());
+  const drivers::ApplianceState state = appliance_state_from(snapshot, condition_);
+  if (modbus_) modbus_->publish(state);
+  if (can_) can_->publish(state);
+  if (lights_) lights_->publish(state);
 }
 
 void OutputsRunner::apply(const drivers::ControllerCommand& command,

@@ -1,13 +1,17 @@
 // The outputs' own thread: at its own rate it takes the latest snapshot the main thread offered,
 // applies the controller's commands, builds the ApplianceState and publishes it to the outputs
-// (Modbus). Nothing here can hold up the tracking loop: offer() only swaps a buffer, and every
-// output serves its clients in its own threads.
+// (Modbus, CAN, the status lights). Nothing here can hold up the tracking loop: offer() only swaps
+// a buffer, and every output serves its clients in its own threads.
 #pragma once
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/outputs/appliance_state_builder.hpp"
 #include "daemon/outputs/command_queue.hpp"
 #include "daemon/pipeline/snapshot_buffer.hpp"
+#include "drivers/can/can_output.hpp"
+#include "drivers/gpio/gpio_lines.hpp"
+#include "drivers/gpio/gpiod_lines.hpp"
+#include "drivers/gpio/status_lights.hpp"
 #include "drivers/modbus/modbus_server.hpp"
 
 #include <atomic>
@@ -43,11 +47,15 @@ class OutputsRunner {
   const DaemonConfig config_;
   CommandQueue commands_;
   std::unique_ptr<drivers::modbus::ModbusServer> modbus_;
+  std::unique_ptr<drivers::CanOutput> can_;
+  std::unique_ptr<drivers::GpioLines> gpio_;
+  std::unique_ptr<drivers::StatusLights> lights_;
   SnapshotBuffer<PipelineSnapshot> offered_;
 
   // Runner thread only.
   OutputsCondition condition_;
   bool modbus_failed_ = false;
+  bool lights_failed_ = false;
   bool heartbeat_seen_ = false;
   std::uint64_t last_pairs_ = 0;
   std::int64_t last_pair_change_us_ = 0;
