@@ -114,3 +114,11 @@ outputs:
     active_low: false
     slow_blink_ms: 1000
     fast_blink_ms: 250
+
+console:
+  # The diagnostics console (type `help`): a UART such as /dev/ttyAMA0 (Raspberry Pi), /dev/ttyS0
+  # or a USB gadget port /dev/ttyGS0; `stdin` for this terminal; empty for none. 8N1.
+  device: ""
+  baud: 115200
+  # PIN for `unlock`, which commands that change anything need; set one on the board.
+  pin: ""

@@ -3,6 +3,7 @@ add_library(handgrid_daemon
   config/config_schema.cpp
   console/command_interpreter.cpp
   console/console_session.cpp
+  console/daemon_console.cpp
   console/line_editor.cpp
   daemon_setup.cpp
   health/health_monitor.cpp
@@ -12,6 +13,7 @@ add_library(handgrid_daemon
   systemd/service_notifier.cpp
 )
 handgrid_target_defaults(handgrid_daemon)
+target_compile_definitions(handgrid_daemon PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_drivers_modbus
                       handgrid_can handgrid_drivers_gpio handgrid_tracker
                       handgrid_recognition handgrid_formats

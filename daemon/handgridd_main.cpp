@@ -2,6 +2,7 @@
 // the embedded simulated recording by default), tracks both hands and reports them.
 #include "base/command_line.hpp"
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/console/daemon_console.hpp"
 #include "daemon/daemon_setup.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
 #include "daemon/pipeline/tracking_pipeline.hpp"
@@ -99,6 +100,8 @@ int run(const std::vector<std::string>& args) {
             << "handgridd: tracking; Ctrl-C stops" << std::endl;
   handgrid::daemon::OutputsRunner outputs(config, pipeline.recognising);
   outputs.start();
+  handgrid::daemon::DaemonConsole console(config, outputs);
+  console.start();
   pipeline.pipeline->start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units
   // that wait for us only then.
@@ -140,6 +143,7 @@ int run(const std::vector<std::string>& args) {
   pipeline.pipeline->stop();
   const PipelineSnapshot& last = pipeline.pipeline->snapshot();
   outputs.offer(last);
+  console.stop();
   outputs.stop();
   if (print_hz > 0 && last.pairs_processed != printed.pairs_processed) {
     print_snapshot(last, printed);

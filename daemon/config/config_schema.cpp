@@ -431,6 +431,38 @@ const std::vector<KeySpec>& schema() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.can.fd = n.as<bool>();
        }},
+      {"console.device",
+       KeyType::text,
+       "",
+       0,
+       0,
+       {},
+       "Serial port of the diagnostics console (e.g. /dev/ttyAMA0, /dev/ttyS0, /dev/ttyGS0), "
+       "`stdin` for the daemon's own terminal, empty for none. 8N1, no flow control.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.console_device = n.as<std::string>();
+       }},
+      {"console.baud",
+       KeyType::integer,
+       "115200",
+       9600,
+       921600,
+       {},
+       "Console baud rate: 9600, 19200, 38400, 57600, 115200, 230400, 460800 or 921600.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.console_baud = n.as<int>();
+       }},
+      {"console.pin",
+       KeyType::text,
+       "",
+       0,
+       0,
+       {},
+       "PIN that `unlock` asks for before commands that change anything; empty allows them "
+       "all (development only).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.console_pin = n.as<std::string>();
+       }},
       {"outputs.lights.enabled",
        KeyType::boolean,
        "false",

@@ -68,6 +68,11 @@ struct DaemonConfig {
   drivers::StatusLightsConfig lights = default_lights();
   std::string lights_chip = "handgrid-sim";
   bool lights_active_low = false;
+
+  // console: the serial diagnostics console.
+  std::string console_device;  // empty: none; "stdin": the daemon's own terminal
+  int console_baud = 115200;
+  std::string console_pin;  // empty: every command is allowed
 };
 
 struct ConfigProblem {

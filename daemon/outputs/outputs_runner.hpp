@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 namespace handgrid::daemon {
@@ -38,6 +39,15 @@ class OutputsRunner {
   void stop();
   // From the one thread that reads the pipeline's snapshot.
   void offer(const PipelineSnapshot& snapshot);
+
+  // The latest published state and what each output says of itself, for the console; a copy
+  // under a lock held only for the copy.
+  struct Report {
+    drivers::ApplianceState state;
+    PipelineSnapshot snapshot;
+    std::string outputs;  // one line per output
+  };
+  Report report() const;
 
  private:
   void run();
@@ -61,6 +71,9 @@ class OutputsRunner {
   std::int64_t last_pair_change_us_ = 0;
   std::uint64_t last_drops_ = 0;
   std::int64_t last_drop_us_ = -1;
+
+  mutable std::mutex report_mutex_;
+  Report report_;
 
   std::mutex mutex_;
   std::condition_variable wake_;
