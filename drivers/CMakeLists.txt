@@ -1,8 +1,20 @@
 # Device drivers behind one small interface per kind of device. camera/: the Camera interface,
-# frame pairing and the replay back end (the V4L2 and libcamera back ends join it).
+# frame pairing, and the replay, V4L2 and (optional) libcamera back ends; mjpeg/ decodes the
+# cameras' Motion-JPEG with libjpeg-turbo.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBJPEG REQUIRED IMPORTED_TARGET libjpeg)
+
 add_library(handgrid_drivers
+  camera/camera_state.cpp
   camera/frame_pairer.cpp
   camera/replay/replay_camera.cpp
+  camera/mjpeg/mjpeg_decoder.cpp
+  camera/v4l2/capture_mode.cpp
+  camera/v4l2/control_lock.cpp
+  camera/v4l2/v4l2_camera.cpp
+  camera/v4l2/v4l2_device.cpp
+  camera/v4l2/v4l2_listing.cpp
 )
 handgrid_target_defaults(handgrid_drivers)
-target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threads::Threads)
+target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threads::Threads
+                      PRIVATE opencv_imgproc PkgConfig::LIBJPEG)

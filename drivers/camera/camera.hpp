@@ -18,6 +18,19 @@ struct CameraFrame {
   std::int64_t sequence = 0;  // frame counter of the source; gaps mean the source dropped frames
 };
 
+// What the daemon reports per camera; back ends that cannot fail leave it `unknown`.
+enum class CameraState { unknown, stopped, streaming, lost, reopening };
+
+struct CameraHealth {
+  CameraState state = CameraState::unknown;
+  std::uint64_t frames = 0;           // delivered since construction
+  std::uint64_t dropped = 0;          // lost by the source (sequence gaps) or corrupt
+  std::uint64_t reopen_attempts = 0;  // start() calls after the camera was lost
+  std::string detail;                 // the mode streaming, or why the camera was lost
+};
+
+const char* camera_state_name(CameraState state);
+
 enum class CaptureStatus {
   frame,     // `out` holds a new frame
   timeout,   // nothing within the timeout; the camera is still open
@@ -37,6 +50,8 @@ class Camera {
   // A live camera's frames are worth less the older they get, so a slow consumer drops them; a
   // source that only runs when asked (a replay at full speed) must be waited for instead.
   virtual bool is_live() const { return true; }
+  // Safe to call from any thread while another one calls next().
+  virtual CameraHealth health() const { return {}; }
 };
 
 }  // namespace handgrid::drivers
