@@ -32,6 +32,13 @@ handgrid_add_vm_test(handgrid_vm_v4l2_tests
 # The simulated recording the loopback camera plays: the one tests/cli's fixture renders.
 target_compile_definitions(handgrid_vm_v4l2_tests PRIVATE
   HANDGRID_VM_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording")
+# The V4L2 camera back end on vivid and v4l2loopback, and the tracker on what it captures.
+handgrid_add_vm_test(handgrid_vm_camera_tests
+  SOURCES vivid_camera_test.cpp mjpeg_loopback_test.cpp recording_tracking_test.cpp
+          recording_feeder.cpp v4l2_device.cpp
+  LIBS handgrid_drivers handgrid_tracker handgrid_formats opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(handgrid_vm_camera_tests PRIVATE
+  HANDGRID_VM_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording")
 
 add_test(NAME vm.image
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-image.sh --cache ${vm_cache})

@@ -9,10 +9,11 @@
 namespace handgrid::vm {
 
 std::vector<std::vector<unsigned char>> recording_as_yuyv(const formats::RecordingReader& recording,
-                                                          std::size_t camera, int width,
-                                                          int height) {
+                                                          std::size_t camera, int width, int height,
+                                                          std::size_t max_frames) {
   std::vector<std::vector<unsigned char>> frames;
   for (const auto& stamp : recording.frames()) {
+    if (frames.size() == max_frames) break;
     cv::Mat scaled, yuv;
     cv::resize(recording.read_image(camera, stamp.frame), scaled, cv::Size(width, height), 0, 0,
                cv::INTER_AREA);
@@ -34,9 +35,12 @@ std::vector<std::vector<unsigned char>> recording_as_yuyv(const formats::Recordi
   return frames;
 }
 
-RecordingFeeder::RecordingFeeder(int fd, const std::vector<std::vector<unsigned char>>& frames,
+RecordingFeeder::RecordingFeeder(int fd, const EncodedFrames& frames, int fps)
+    : RecordingFeeder(std::vector<int>{fd}, std::vector<const EncodedFrames*>{&frames}, fps) {}
+
+RecordingFeeder::RecordingFeeder(std::vector<int> fds, std::vector<const EncodedFrames*> frames,
                                  int fps)
-    : fd_(fd), frames_(frames), fps_(fps), thread_([this] { run(); }) {}
+    : fds_(std::move(fds)), frames_(std::move(frames)), fps_(fps), thread_([this] { run(); }) {}
 
 RecordingFeeder::~RecordingFeeder() {
   stop_ = true;
@@ -46,11 +50,14 @@ RecordingFeeder::~RecordingFeeder() {
 void RecordingFeeder::run() {
   const auto period = std::chrono::microseconds(1'000'000 / fps_);
   auto due = std::chrono::steady_clock::now();
-  for (const auto& frame : frames_) {
+  for (std::size_t k = 0; k < frames_[0]->size(); ++k) {
     if (stop_) return;
-    if (::write(fd_, frame.data(), frame.size()) != static_cast<ssize_t>(frame.size())) {
-      failed_ = true;
-      return;
+    for (std::size_t i = 0; i < fds_.size(); ++i) {
+      const auto& frame = (*frames_[i])[k];
+      if (::write(fds_[i], frame.data(), frame.size()) != static_cast<ssize_t>(frame.size())) {
+        failed_ = true;
+        return;
+      }
     }
     ++written_;
     due += period;

@@ -40,6 +40,19 @@ std::vector<std::string> video_nodes_of_driver(const std::string& driver) {
   return nodes;
 }
 
+std::string video_node_of_card(const std::string& card) {
+  const std::regex video_node("video([0-9]+)");
+  for (const auto& entry : std::filesystem::directory_iterator("/dev")) {
+    const std::string name = entry.path().filename().string();
+    if (!std::regex_match(name, video_node)) continue;
+    UniqueFd fd(::open(entry.path().c_str(), O_RDWR | O_NONBLOCK));
+    v4l2_capability cap{};
+    if (!fd.valid() || xioctl(fd.get(), VIDIOC_QUERYCAP, &cap) < 0) continue;
+    if (card == reinterpret_cast<const char*>(cap.card)) return entry.path().string();
+  }
+  return "";
+}
+
 MappedBuffers::MappedBuffers(int fd, v4l2_buf_type type, unsigned count) {
   v4l2_requestbuffers request{};
   request.count = count;

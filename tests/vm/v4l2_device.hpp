@@ -18,6 +18,9 @@ int xioctl(int fd, unsigned long request, void* arg);
 // The /dev/videoN nodes whose VIDIOC_QUERYCAP driver field is `driver`, in node order.
 std::vector<std::string> video_nodes_of_driver(const std::string& driver);
 
+// The /dev/videoN node whose VIDIOC_QUERYCAP card field is `card`, or empty.
+std::string video_node_of_card(const std::string& card);
+
 // Streaming buffers mapped into the process, unmapped on destruction.
 class MappedBuffers {
  public:

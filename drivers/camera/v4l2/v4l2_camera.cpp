@@ -104,7 +104,9 @@ bool V4l2Camera::try_mode(const CaptureMode& mode, std::string& why_not) {
   }
   const double fps = device_->set_frame_rate(mode.fps);
   if (fps > 0 && std::abs(fps - mode.fps) > 0.5) {
-    say(capture_mode_text(mode) + ": the camera runs at " + std::to_string(fps) + " fps instead");
+    std::ostringstream text;
+    text << capture_mode_text(mode) << ": the camera runs at " << fps << " fps instead";
+    say(text.str());
   }
   try {
     device_->start_streaming(config_.buffers);

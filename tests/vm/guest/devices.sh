@@ -7,7 +7,7 @@ usage() {
   cat <<'USAGE'
 Usage: devices.sh --modules DIR (inside the test VM, as root)
 Creates vcan0 and vcan1, the gpio-sim chip handgrid-sim (lines light-running, light-degraded,
-light-fault, button), two vivid cameras and the v4l2loopback cameras /dev/video10 and 11. DIR holds the
+light-fault, button), two vivid cameras and the v4l2loopback cameras /dev/video10 to 13. DIR holds the
 irq_sim, gpio-sim and v4l2loopback modules tests/vm/build-image.sh built.
 USAGE
 }
@@ -47,13 +47,14 @@ create_vivid() {
   modprobe vivid n_devs=2 node_types=0x1,0x1
 }
 
-# Two loopback cameras that a writer feeds and capture code reads: /dev/video10 for synthetic
-# frames, /dev/video11 for simulated recordings. One each, because a node keeps the format of
-# its first writer.
+# Loopback cameras that a writer feeds and capture code reads: /dev/video10 for synthetic
+# frames, /dev/video11 and 12 for the two cameras of simulated recordings (YUYV), /dev/video13
+# for Motion-JPEG frames. One per use, because a node keeps the format of its first writer.
 create_loopback_camera() {
   modprobe videodev
-  insmod "$modules/v4l2loopback.ko" devices=2 video_nr=10,11 \
-    card_label=handgrid-loopback,handgrid-recording exclusive_caps=1,1
+  insmod "$modules/v4l2loopback.ko" devices=4 video_nr=10,11,12,13 \
+    card_label=handgrid-loopback,handgrid-recording,handgrid-recording-cam1,handgrid-mjpeg \
+    exclusive_caps=1,1,1,1
 }
 
 modules=""

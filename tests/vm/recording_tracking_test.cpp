@@ -1,0 +1,183 @@
+// The simulated recording's two cameras played into two v4l2loopback cameras at its frame rate,
+// captured through the V4L2 back end, paired by capture time and tracked: the hand positions
+// match those the tracker finds in the same frames read straight from the recording.
+#include <fcntl.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <map>
+#include <string_view>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/tracker/hand_tracker.hpp"
+#include "drivers/camera/frame_pairer.hpp"
+#include "drivers/camera/v4l2/v4l2_camera.hpp"
+#include "tests/vm/recording_feeder.hpp"
+#include "tests/vm/v4l2_device.hpp"
+
+namespace handgrid::vm {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The cameras deliver the recording's 640x480 frames at 320x240, the tracker's working size.
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+// The first 0.75 s of the recording: enough for both hands' tracks, little for a slow guest.
+constexpr std::size_t kFrames = 45;
+
+// The calibration of the same cameras for images of half the size: pixel edges scale, so a
+// pixel centre c maps to (c + 0.5) / 2 - 0.5 (scale_space.hpp's convention).
+RigCalibration half_size(RigCalibration rig) {
+  for (auto& camera : rig.cameras) {
+    camera.K(0, 0) /= 2;
+    camera.K(1, 1) /= 2;
+    camera.K(0, 2) = (camera.K(0, 2) + 0.5) / 2 - 0.5;
+    camera.K(1, 2) = (camera.K(1, 2) + 0.5) / 2 - 0.5;
+  }
+  rig.image_width /= 2;
+  rig.image_height /= 2;
+  return rig;
+}
+
+int open_output(const std::string& node) {
+  const int fd = ::open(node.c_str(), O_RDWR);
+  if (fd < 0) return -1;
+  v4l2_format fmt{};
+  fmt.type = V4L2_BUF_TYPE_VIDEO_OUTPUT;
+  fmt.fmt.pix.width = kWidth;
+  fmt.fmt.pix.height = kHeight;
+  fmt.fmt.pix.pixelformat = V4L2_PIX_FMT_YUYV;
+  fmt.fmt.pix.field = V4L2_FIELD_NONE;
+  fmt.fmt.pix.bytesperline = kWidth * 2;
+  fmt.fmt.pix.sizeimage = kWidth * kHeight * 2;
+  if (xioctl(fd, VIDIOC_S_FMT, &fmt) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+struct Captured {
+  drivers::CameraFrame frame;
+  std::size_t recording_index = 0;
+};
+
+TEST(RecordingTracking, PositionsFromLoopbackCamerasMatchTheRecordingReadDirectly) {
+  const auto recording = formats::RecordingReader::open(HANDGRID_VM_RECORDING);
+  const EncodedFrames yuyv[2] = {recording_as_yuyv(recording, 0, kWidth, kHeight, kFrames),
+                                 recording_as_yuyv(recording, 1, kWidth, kHeight, kFrames)};
+  std::map<std::string_view, std::size_t> index_of[2];
+  for (int c = 0; c < 2; ++c) {
+    for (std::size_t i = 0; i < yuyv[c].size(); ++i) {
+      index_of[c].emplace(
+          std::string_view(reinterpret_cast<const char*>(yuyv[c][i].data()), yuyv[c][i].size()), i);
+    }
+  }
+  const std::string nodes[2] = {video_node_of_card("handgrid-recording"),
+                                video_node_of_card("handgrid-recording-cam1")};
+  ASSERT_FALSE(nodes[0].empty() || nodes[1].empty()) << "loopback cameras of devices.sh missing";
+  UniqueFd outputs[2] = {UniqueFd(open_output(nodes[0])), UniqueFd(open_output(nodes[1]))};
+  ASSERT_TRUE(outputs[0].valid() && outputs[1].valid()) << std::strerror(errno);
+
+  RecordingFeeder feeder({outputs[0].get(), outputs[1].get()}, {&yuyv[0], &yuyv[1]},
+                         recording.info().fps);
+  while (feeder.written() == 0 && !feeder.failed()) std::this_thread::sleep_for(2ms);
+  ASSERT_FALSE(feeder.failed()) << std::strerror(errno);
+
+  // Raw YUYV out of the cameras, so each frame can be told by its bytes; a stall ends capture
+  // once the feeder has played the whole recording.
+  std::vector<Captured> captured[2];
+  auto capture = [&](int c) {
+    drivers::V4l2CameraConfig config;
+    config.device = nodes[c];
+    config.mode = {drivers::CaptureFormat::yuyv, kWidth, kHeight,
+                   static_cast<double>(recording.info().fps)};
+    config.output = drivers::PixelFormat::yuyv;
+    config.lock_controls = false;
+    config.stall_timeout = 5000ms;
+    drivers::V4l2Camera camera(config);
+    camera.start();
+    drivers::CameraFrame frame;
+    while (camera.next(frame, 10000ms) == drivers::CaptureStatus::frame) {
+      const auto found = index_of[c].find(std::string_view(
+          reinterpret_cast<const char*>(frame.image.data), frame.image.total() * 2));
+      if (found == index_of[c].end()) continue;  // a frame torn by a late reader
+      captured[c].push_back({frame, found->second});
+      frame = {};
+    }
+  };
+  std::thread t0(capture, 0), t1(capture, 1);
+  t0.join();
+  t1.join();
+  ASSERT_GE(captured[0].size(), yuyv[0].size() / 2) << "most frames should arrive";
+  ASSERT_GE(captured[1].size(), yuyv[1].size() / 2);
+
+  // Pairing as the daemon does it, then the tracker on the pairs.
+  const std::int64_t period_us = 1'000'000 / recording.info().fps;
+  drivers::FramePairer pairer(period_us / 2, 4);
+  std::size_t next[2] = {0, 0};
+  std::vector<std::pair<drivers::FramePair, std::size_t>> pairs;
+  std::size_t mismatched = 0;
+  while (next[0] < captured[0].size() || next[1] < captured[1].size()) {
+    const bool take0 = next[1] >= captured[1].size() ||
+                       (next[0] < captured[0].size() &&
+                        captured[0][next[0]].frame.t_us <= captured[1][next[1]].frame.t_us);
+    const int c = take0 ? 0 : 1;
+    drivers::CameraFrame frame = captured[c][next[c]].frame;
+    // The recording index rides along in the sequence number, to check the pairing.
+    frame.sequence = static_cast<std::int64_t>(captured[c][next[c]].recording_index);
+    ++next[c];
+    pairer.push(c, std::move(frame));
+    while (auto pair = pairer.pop()) {
+      if (pair->frames[0].sequence != pair->frames[1].sequence) {
+        ++mismatched;
+        continue;
+      }
+      const auto index = static_cast<std::size_t>(pair->frames[0].sequence);
+      pairs.emplace_back(std::move(*pair), index);
+    }
+  }
+  EXPECT_EQ(mismatched, 0u) << "frames of one moment must pair with each other";
+  ASSERT_GE(pairs.size(), yuyv[0].size() / 2);
+
+  tracker::TrackerConfig live_config;
+  live_config.scale_level = 0;  // the cameras already deliver the working size
+  tracker::HandTracker live(half_size(recording.calibration()), live_config,
+                            tracker::SkinModel::default_model());
+  tracker::HandTracker direct(recording.calibration(), tracker::TrackerConfig{},
+                              tracker::SkinModel::default_model());
+  const auto& stamps = recording.frames();
+  int compared = 0;
+  double worst_m = 0;
+  for (const auto& [pair, index] : pairs) {
+    std::vector<cv::Mat> live_images(2), direct_images(2);
+    for (int c = 0; c < 2; ++c) {
+      cv::cvtColor(pair.frames[c].image, live_images[c], cv::COLOR_YUV2BGR_YUYV);
+      direct_images[c] = recording.read_image(c, stamps[index].frame);
+    }
+    // Both trackers see the same frames at the same recorded times.
+    const auto live_hands = live.update(live_images, stamps[index].t_us);
+    const auto direct_hands = direct.update(direct_images, stamps[index].t_us);
+    for (const auto& [a, b] : {std::pair{&live_hands.left, &direct_hands.left},
+                               std::pair{&live_hands.right, &direct_hands.right}}) {
+      if (!a->valid || !b->valid) continue;
+      worst_m = std::max(worst_m, cv::norm(a->position_m - b->position_m));
+      ++compared;
+    }
+  }
+  ASSERT_GE(compared, static_cast<int>(pairs.size()) / 2) << "hands should be tracked";
+  // YUYV's shared chroma and its 8-bit round trip move skin pixels at the mask's edge only:
+  // measured at most a few millimetres; a grid cell is 5 cm.
+  EXPECT_LT(worst_m, 0.02) << "over " << compared << " hand positions";
+  std::cout << "compared " << compared << " hand positions of " << pairs.size()
+            << " pairs, largest difference " << worst_m * 1000 << " mm\n";
+}
+
+}  // namespace
+}  // namespace handgrid::vm
