@@ -3,7 +3,8 @@
 # lists every key with its type, default and range. Empty values keep the default.
 
 cameras:
-  # Camera back end. `replay` plays a recording (handgrid-recording/1) as if it were live.
+  # Camera back end. `replay` plays a recording (handgrid-recording/1) as if it were live;
+  # `v4l2` captures the two USB cameras below (docs/cameras.md).
   backend: replay
   # Two frames form a pair when their capture times differ by at most this many microseconds.
   pairing_tolerance_us: 8333
@@ -15,6 +16,39 @@ cameras:
     loop: true
     # `recorded` paces frames at their capture times; `max` runs as fast as the tracker can.
     speed: recorded
+  # The two USB cameras (backend: v4l2), cam0 and cam1 in the calibration's order. `handgrid
+  # cams` lists what each camera offers.
+  v4l2:
+    # The rig's calibration.yaml, relative to this file; its image size is the cameras'.
+    # Empty: calibration.yaml beside this file.
+    calibration:
+    cam0:
+      # A stable name: /dev/v4l/by-id/..., /dev/v4l/by-path/... or the udev name.
+      device: /dev/handgrid-cam0
+      # yuyv (uncompressed) or mjpeg (a fifth of the USB bandwidth), size and rate.
+      format: yuyv
+      width: 640
+      height: 480
+      fps: 30
+      # Tried in order when the mode above cannot stream: two cameras on one USB 2 bus cannot
+      # both send uncompressed 640x480 (VIDIOC_STREAMON: No space left on device).
+      fallback: mjpeg 640x480@30
+      # Turn automatic white balance, exposure and gain off after settle_ms, at the values they
+      # reached (logged); skin segmentation needs colours that do not drift.
+      lock_controls: true
+      settle_ms: 3000
+      # No frame for this long: the camera is lost and reopened with back-off.
+      stall_timeout_ms: 2000
+    cam1:
+      device: /dev/handgrid-cam1
+      format: yuyv
+      width: 640
+      height: 480
+      fps: 30
+      fallback: mjpeg 640x480@30
+      lock_controls: true
+      settle_ms: 3000
+      stall_timeout_ms: 2000
 
 # The volume of interest in the world frame of docs (origin at the desk's left front corner,
 # x to the worker's right, y away from the worker, z up), in metres.

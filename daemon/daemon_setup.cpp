@@ -3,6 +3,8 @@
 
 #include "base/install_paths.hpp"
 #include "drivers/camera/replay/replay_camera.hpp"
+#include "drivers/camera/v4l2/v4l2_camera.hpp"
+#include "formats/calibration_file.hpp"
 #include "formats/model_file.hpp"
 
 #include <filesystem>
@@ -57,9 +59,52 @@ RecognitionSetup recognition_setup(const DaemonConfig& config, std::string& desc
   return setup;
 }
 
-}  // namespace
+struct CameraSetup {
+  std::vector<std::unique_ptr<drivers::Camera>> cameras;
+  RigCalibration calibration;
+  std::string description;
+};
 
-RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options) {
+// The two USB cameras and their calibration, whose image size must be the one they stream.
+CameraSetup v4l2_setup(const DaemonConfig& config) {
+  const std::filesystem::path calibration_file =
+      !config.v4l2_calibration.empty() ? config.v4l2_calibration
+      : config.source.empty()          ? config_dir() / "calibration.yaml"
+                                       : config.source.parent_path() / "calibration.yaml";
+  if (!std::filesystem::exists(calibration_file)) {
+    throw std::runtime_error("cameras.v4l2.calibration: " + calibration_file.string() +
+                             " does not exist (the V4L2 cameras need the rig's calibration.yaml; "
+                             "see docs/cameras.md)");
+  }
+  CameraSetup setup;
+  setup.calibration = formats::read_calibration(calibration_file);
+  if (setup.calibration.cameras.size() != config.v4l2_cameras.size()) {
+    throw std::runtime_error(calibration_file.string() + " calibrates " +
+                             std::to_string(setup.calibration.cameras.size()) +
+                             " cameras; cameras.v4l2 has 2");
+  }
+  std::ostringstream description;
+  description << "V4L2 cameras";
+  for (std::size_t i = 0; i < config.v4l2_cameras.size(); ++i) {
+    const auto& camera = config.v4l2_cameras[i];
+    if (camera.mode.width != setup.calibration.image_width ||
+        camera.mode.height != setup.calibration.image_height) {
+      throw std::runtime_error(
+          "cameras.v4l2.cam" + std::to_string(i) + ": " + std::to_string(camera.mode.width) + "x" +
+          std::to_string(camera.mode.height) + " is not the calibrated size " +
+          std::to_string(setup.calibration.image_width) + "x" +
+          std::to_string(setup.calibration.image_height) + " of " + calibration_file.string());
+    }
+    setup.cameras.push_back(std::make_unique<drivers::V4l2Camera>(camera));
+    description << (i ? ", " : " ") << camera.device.string() << " ("
+                << drivers::capture_mode_text(camera.mode) << ")";
+  }
+  description << ", calibration " << calibration_file.string();
+  setup.description = description.str();
+  return setup;
+}
+
+CameraSetup replay_setup(const DaemonConfig& config) {
   const std::filesystem::path recording_dir = config.replay_recording.empty()
                                                   ? share_dir() / "recordings" / "sim-default"
                                                   : config.replay_recording;
@@ -72,21 +117,31 @@ RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions&
         recording, i, drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed},
         clock));
   }
+  std::ostringstream description;
+  description << "replay of " << recording_dir.string() << " (" << recording->frames().size()
+              << " frame pairs at " << recording->info().fps << " fps"
+              << (config.replay_loop ? ", looping" : "") << ")";
+  return {std::move(cameras), recording->calibration(), description.str()};
+}
+
+}  // namespace
+
+RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options) {
+  CameraSetup cameras =
+      config.camera_backend == CameraBackend::v4l2 ? v4l2_setup(config) : replay_setup(config);
   PipelineOptions pipeline_options = options;
   pipeline_options.pairing_tolerance_us = config.pairing_tolerance_us;
 
   std::ostringstream description;
-  description << "replay of " << recording_dir.string() << " (" << recording->frames().size()
-              << " frame pairs at " << recording->info().fps << " fps"
-              << (config.replay_loop ? ", looping" : "") << "), config "
+  description << cameras.description << ", config "
               << (config.source.empty() ? std::string("embedded default") : config.source.string());
   std::string recognition_description;
   RecognitionSetup recognition = recognition_setup(config, recognition_description);
   description << "; " << recognition_description;
   RunningPipeline running;
   running.pipeline = std::make_unique<TrackingPipeline>(
-      std::move(cameras), recording->calibration(), tracker_config_from(config), pipeline_options,
-      std::move(recognition));
+      std::move(cameras.cameras), cameras.calibration, tracker_config_from(config),
+      pipeline_options, std::move(recognition));
   running.description = description.str();
   return running;
 }

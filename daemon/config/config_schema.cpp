@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -28,17 +29,122 @@ struct KeySpec {
   std::function<void(DaemonConfig&, const YAML::Node&, const std::filesystem::path& base)> store;
 };
 
+// One key of the V4L2 camera `index` (cameras.v4l2.cam0.device, ...).
+KeySpec v4l2_key(int index, const char* leaf, KeyType type, const char* default_text, double min,
+                 double max, std::vector<std::string> choices, const char* help,
+                 std::function<void(drivers::V4l2CameraConfig&, const YAML::Node&)> store) {
+  // KeySpec holds a const char*: the names live as long as the schema, and a deque never moves
+  // its strings.
+  static std::deque<std::string> names;
+  names.push_back("cameras.v4l2.cam" + std::to_string(index) + "." + leaf);
+  return {names.back().c_str(),
+          type,
+          default_text,
+          min,
+          max,
+          std::move(choices),
+          help,
+          [index, store](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+            store(c.v4l2_cameras[index], n);
+          }};
+}
+
+std::vector<KeySpec> v4l2_camera_keys(int index) {
+  const bool first = index == 0;
+  return {
+      v4l2_key(index, "device", KeyType::text, first ? "/dev/handgrid-cam0" : "/dev/handgrid-cam1",
+               0, 0, {},
+               "Device node of this camera: a stable name (/dev/v4l/by-id/..., "
+               "/dev/v4l/by-path/... or the udev name), looked up again at every reopen.",
+               [](drivers::V4l2CameraConfig& c, const YAML::Node& n) {
+                 c.device = n.as<std::string>();
+               }),
+      v4l2_key(index, "format", KeyType::choice, "yuyv", 0, 0, {"yuyv", "mjpeg"},
+               "Pixel format to stream: uncompressed `yuyv`, or `mjpeg` (decoded with "
+               "libjpeg-turbo), which needs a fifth of the USB bandwidth.",
+               [](drivers::V4l2CameraConfig& c, const YAML::Node& n) {
+                 c.mode.format = n.as<std::string>() == "mjpeg" ? drivers::CaptureFormat::mjpeg
+                                                                : drivers::CaptureFormat::yuyv;
+               }),
+      v4l2_key(
+          index, "width", KeyType::integer, "640", 16, 8192, {},
+          "Image width in pixels; must be the calibration's.",
+          [](drivers::V4l2CameraConfig& c, const YAML::Node& n) { c.mode.width = n.as<int>(); }),
+      v4l2_key(
+          index, "height", KeyType::integer, "480", 16, 8192, {},
+          "Image height in pixels; must be the calibration's.",
+          [](drivers::V4l2CameraConfig& c, const YAML::Node& n) { c.mode.height = n.as<int>(); }),
+      v4l2_key(
+          index, "fps", KeyType::number, "30", 1, 1000, {}, "Frames per second to ask for.",
+          [](drivers::V4l2CameraConfig& c, const YAML::Node& n) { c.mode.fps = n.as<double>(); }),
+      v4l2_key(index, "fallback", KeyType::text, "mjpeg 640x480@30", 0, 0, {},
+               "Modes to try in order when the one above cannot stream (a full USB bus) or is "
+               "not offered: comma-separated `FORMAT WIDTHxHEIGHT@FPS`; empty for none. A "
+               "different size needs a calibration of that size.",
+               [](drivers::V4l2CameraConfig& c, const YAML::Node& n) {
+                 const auto modes = drivers::parse_capture_modes(n.as<std::string>());
+                 if (!modes) {
+                   throw std::invalid_argument(
+                       "'" + n.as<std::string>() +
+                       "' is not a list of modes (expected e.g. mjpeg 640x480@30, yuyv "
+                       "320x240@15)");
+                 }
+                 c.fallbacks = *modes;
+               }),
+      v4l2_key(index, "lock_controls", KeyType::boolean, "true", 0, 0, {},
+               "After the settle time, turn automatic white balance, exposure and gain off at "
+               "the values they reached (logged): skin colours must not drift.",
+               [](drivers::V4l2CameraConfig& c, const YAML::Node& n) {
+                 c.lock_controls = n.as<bool>();
+               }),
+      v4l2_key(index, "settle_ms", KeyType::integer, "3000", 0, 60000, {},
+               "Time from the start of streaming to locking the controls, milliseconds.",
+               [](drivers::V4l2CameraConfig& c, const YAML::Node& n) {
+                 c.settle = std::chrono::milliseconds(n.as<int>());
+               }),
+      v4l2_key(index, "stall_timeout_ms", KeyType::integer, "2000", 100, 60000, {},
+               "No frame for this long marks the camera lost; the capture thread then reopens "
+               "it with back-off.",
+               [](drivers::V4l2CameraConfig& c, const YAML::Node& n) {
+                 c.stall_timeout = std::chrono::milliseconds(n.as<int>());
+               }),
+  };
+}
+
+// The schema's table with each V4L2 camera's keys inserted after cameras.v4l2.calibration.
+std::vector<KeySpec> with_v4l2_camera_keys(const std::vector<KeySpec>& keys) {
+  std::vector<KeySpec> out;
+  for (const auto& key : keys) {
+    const bool anchor = std::string(key.key) == "cameras.v4l2.calibration";
+    out.push_back(key);
+    if (!anchor) continue;
+    for (int camera = 0; camera < 2; ++camera) {
+      for (auto& camera_key : v4l2_camera_keys(camera)) out.push_back(std::move(camera_key));
+    }
+  }
+  return out;
+}
+
+const std::vector<KeySpec>& declared_keys();
+
 const std::vector<KeySpec>& schema() {
+  static const std::vector<KeySpec> keys = with_v4l2_camera_keys(declared_keys());
+  return keys;
+}
+
+const std::vector<KeySpec>& declared_keys() {
   static const std::vector<KeySpec> keys = {
       {"cameras.backend",
        KeyType::choice,
        "replay",
        0,
        0,
-       {"replay"},
-       "Camera back end. `replay` plays a recording (handgrid-recording/1) as if it were live.",
-       [](DaemonConfig& c, const YAML::Node&, const std::filesystem::path&) {
-         c.camera_backend = CameraBackend::replay;
+       {"replay", "v4l2"},
+       "Camera back end. `replay` plays a recording (handgrid-recording/1) as if it were live; "
+       "`v4l2` captures the two USB cameras (docs/cameras.md).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.camera_backend =
+             n.as<std::string>() == "v4l2" ? CameraBackend::v4l2 : CameraBackend::replay;
        }},
       {"cameras.replay.recording",
        KeyType::path,
@@ -83,6 +189,18 @@ const std::vector<KeySpec>& schema() {
        "period at 60 fps by default).",
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.pairing_tolerance_us = n.as<std::int64_t>();
+       }},
+      {"cameras.v4l2.calibration",
+       KeyType::path,
+       "(calibration.yaml beside this file)",
+       0,
+       0,
+       {},
+       "Calibration of the two V4L2 cameras (calibration.yaml of formats.md), relative to this "
+       "file; its image size must be the cameras' width and height.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path& base) {
+         const auto text = n.as<std::string>();
+         c.v4l2_calibration = text.empty() ? std::filesystem::path() : base / text;
        }},
       {"grid.origin_m",
        KeyType::vec3,
@@ -399,7 +517,11 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::p
       problems.push_back({line, column, key, problem});
       continue;
     }
-    spec->store(config, node, base);
+    try {
+      spec->store(config, node, base);
+    } catch (const std::invalid_argument& e) {
+      problems.push_back({line, column, key, e.what()});  // a value only its key can judge
+    }
   }
   if (!config.recognition_model.empty() && !std::filesystem::exists(config.recognition_model)) {
     problems.push_back({0, 0, "recognition.model",

@@ -1,10 +1,12 @@
 // The daemon's configuration: typed values, filled from the schema in config_schema.cpp.
 #pragma once
 
+#include "drivers/camera/v4l2/v4l2_camera.hpp"
 #include "formats/zones_file.hpp"
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -12,7 +14,18 @@
 
 namespace handgrid::daemon {
 
-enum class CameraBackend { replay };
+enum class CameraBackend { replay, v4l2 };
+
+// The V4L2 cameras' defaults: the udev names the daemon's rules give the two USB cameras,
+// uncompressed 640x480 at 30 fps, falling back to Motion-JPEG when the bus is full.
+inline std::array<drivers::V4l2CameraConfig, 2> default_v4l2_cameras() {
+  std::array<drivers::V4l2CameraConfig, 2> cameras;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    cameras[i].device = "/dev/handgrid-cam" + std::to_string(i);
+    cameras[i].fallbacks = {{drivers::CaptureFormat::mjpeg, 640, 480, 30}};
+  }
+  return cameras;
+}
 
 struct DaemonConfig {
   std::filesystem::path source;  // file the values came from; empty for the embedded default
@@ -22,6 +35,9 @@ struct DaemonConfig {
   bool replay_loop = true;
   bool replay_recorded_speed = true;
   std::int64_t pairing_tolerance_us = 8333;
+  // V4L2 back end: cam0 and cam1 in the calibration's camera order.
+  std::array<drivers::V4l2CameraConfig, 2> v4l2_cameras = default_v4l2_cameras();
+  std::filesystem::path v4l2_calibration;  // empty: calibration.yaml beside the config file
 
   cv::Vec3d grid_origin_m{0.3, -0.1, 0.0};
   cv::Vec3d grid_size_m{1.1, 0.5, 0.3};

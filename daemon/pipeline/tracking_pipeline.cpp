@@ -2,8 +2,10 @@
 #include "daemon/pipeline/tracking_pipeline.hpp"
 
 #include "drivers/camera/frame_pairer.hpp"
+#include "drivers/camera/reopen_backoff.hpp"
 
 #include <chrono>
+#include <iostream>
 
 namespace handgrid::daemon {
 namespace {
@@ -75,17 +77,50 @@ void TrackingPipeline::stop() {
   for (auto& camera : cameras_) camera->stop();
 }
 
-void TrackingPipeline::capture_loop(std::size_t camera) {
-  const WhenFull when_full = cameras_[camera]->is_live() ? WhenFull::drop_oldest : WhenFull::wait;
+std::vector<drivers::CameraHealth> TrackingPipeline::camera_health() const {
+  std::vector<drivers::CameraHealth> health;
+  for (const auto& camera : cameras_) health.push_back(camera->health());
+  return health;
+}
+
+bool TrackingPipeline::wait_unless_stopping(std::chrono::milliseconds delay) const {
+  const auto until = std::chrono::steady_clock::now() + delay;
+  while (!stopping_ && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::min(kPollTimeout, delay));
+  }
+  return !stopping_;
+}
+
+void TrackingPipeline::capture_loop(std::size_t camera_index) {
+  drivers::Camera& camera = *cameras_[camera_index];
+  const WhenFull when_full = camera.is_live() ? WhenFull::drop_oldest : WhenFull::wait;
+  drivers::ReopenBackoff backoff;
+  bool lost = false;
   drivers::CameraFrame frame;
   while (!stopping_) {
-    const auto status = cameras_[camera]->next(frame, kPollTimeout);
+    const auto status = camera.next(frame, kPollTimeout);
     if (status == drivers::CaptureStatus::frame) {
-      if (!queues_[camera]->push({std::move(frame), false}, when_full)) return;
+      if (lost) {
+        std::cerr << "handgridd: camera " << camera.name() << " is back: " << camera.health().detail
+                  << std::endl;
+        lost = false;
+        backoff.reset();
+      }
+      if (!queues_[camera_index]->push({std::move(frame), false}, when_full)) return;
       frame = {};
     } else if (status == drivers::CaptureStatus::finished) {
-      queues_[camera]->push({{}, true}, WhenFull::wait);
+      queues_[camera_index]->push({{}, true}, WhenFull::wait);
       return;
+    } else if (status == drivers::CaptureStatus::lost) {
+      // The daemon keeps running on a lost camera: its partner's frames find no pairs until it
+      // is back, and the capture thread keeps reopening it.
+      if (!lost) {
+        std::cerr << "handgridd: camera " << camera.name() << " lost (" << camera.health().detail
+                  << "); reopening with back-off" << std::endl;
+        lost = true;
+      }
+      if (!wait_unless_stopping(backoff.next_delay())) return;
+      camera.start();
     }
   }
 }

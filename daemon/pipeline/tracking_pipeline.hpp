@@ -11,6 +11,7 @@
 #include "drivers/camera/camera.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -44,13 +45,17 @@ class TrackingPipeline {
   bool finished() const { return finished_.load(); }
   // Latest snapshot. One reader thread only (the daemon's main thread).
   const PipelineSnapshot& snapshot() { return snapshots_.latest(); }
+  // Each camera's state (streaming, lost, reopening), frames and drops; any thread.
+  std::vector<drivers::CameraHealth> camera_health() const;
 
  private:
   struct QueuedFrame {
     drivers::CameraFrame frame;
     bool end_of_stream = false;
   };
-  void capture_loop(std::size_t camera);
+  void capture_loop(std::size_t camera_index);
+  // Sleeps for `delay` in short steps; false as soon as the pipeline is stopping.
+  bool wait_unless_stopping(std::chrono::milliseconds delay) const;
   void tracking_loop();
   void recognise(const tracker::TrackedHands& hands, PipelineSnapshot& snapshot);
 

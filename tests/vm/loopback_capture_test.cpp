@@ -62,7 +62,7 @@ class PacedWriter {
 
 TEST(LoopbackCapture, FramesOfAPacedWriterArriveWholeAndInOrder) {
   const auto nodes = video_nodes_of_driver("v4l2 loopback");
-  ASSERT_EQ(nodes.size(), 4u) << "expected the four loopback cameras of devices.sh";
+  ASSERT_EQ(nodes.size(), 5u) << "expected the five loopback cameras of devices.sh";
   UniqueFd output(::open(nodes[0].c_str(), O_RDWR));
   ASSERT_TRUE(output.valid()) << nodes[0] << ": " << std::strerror(errno);
 

@@ -68,9 +68,10 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
   fmt.fmt.pix.sizeimage = kWidth * kHeight * 2;  // room for the largest frame
   ASSERT_EQ(xioctl(output.get(), VIDIOC_S_FMT, &fmt), 0) << std::strerror(errno);
 
-  RecordingFeeder feeder(output.get(), jpegs, kFps);
-  while (feeder.written() == 0 && !feeder.failed()) std::this_thread::sleep_for(5ms);
-  ASSERT_FALSE(feeder.failed()) << "write to " << node << ": " << std::strerror(errno);
+  // One frame first turns the node into a camera, so capture streams before the frames play.
+  ASSERT_EQ(::write(output.get(), jpegs[0].data(), jpegs[0].size()),
+            static_cast<ssize_t>(jpegs[0].size()))
+      << "write to " << node << ": " << std::strerror(errno);
 
   drivers::V4l2CameraConfig config;
   config.device = node;
@@ -80,6 +81,7 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
   drivers::V4l2Camera camera(config);
   camera.start();
   ASSERT_EQ(camera.health().state, drivers::CameraState::streaming) << camera.health().detail;
+  RecordingFeeder feeder(output.get(), jpegs, kFps);
 
   int previous = -1, matched = 0;
   drivers::CameraFrame frame;
@@ -96,7 +98,7 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
     // so a reader the loaded guest delays can see a frame half overwritten by the next: that
     // frame matches none.
     if (best_difference > 0.01) continue;
-    EXPECT_GT(best, previous) << "captured frame " << n;
+    EXPECT_GE(best, previous) << "captured frame " << n;  // the priming frame 0 comes twice
     previous = best;
     ++matched;
   }
@@ -109,6 +111,7 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
     status = camera.next(frame, 500ms);
   }
   ASSERT_EQ(status, drivers::CaptureStatus::lost);
+  EXPECT_FALSE(feeder.failed());
   EXPECT_NE(camera.health().detail.find("stalled"), std::string::npos) << camera.health().detail;
 }
 

@@ -35,7 +35,7 @@ TEST(RecordingLoopback, CapturedFramesAreTheRecordingsFramesInOrder) {
   ASSERT_EQ(index_of.size(), frames.size()) << "sensor noise makes every frame distinct";
 
   const auto nodes = video_nodes_of_driver("v4l2 loopback");
-  ASSERT_EQ(nodes.size(), 4u) << "expected the four loopback cameras of devices.sh";
+  ASSERT_EQ(nodes.size(), 5u) << "expected the five loopback cameras of devices.sh";
   const std::string& node = nodes[1];  // /dev/video11, the recordings' camera
   UniqueFd output(::open(node.c_str(), O_RDWR));
   ASSERT_TRUE(output.valid()) << node << ": " << std::strerror(errno);

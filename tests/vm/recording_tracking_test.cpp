@@ -3,6 +3,7 @@
 // match those the tracker finds in the same frames read straight from the recording.
 #include <fcntl.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -79,20 +80,24 @@ TEST(RecordingTracking, PositionsFromLoopbackCamerasMatchTheRecordingReadDirectl
           std::string_view(reinterpret_cast<const char*>(yuyv[c][i].data()), yuyv[c][i].size()), i);
     }
   }
-  const std::string nodes[2] = {video_node_of_card("handgrid-recording"),
-                                video_node_of_card("handgrid-recording-cam1")};
+  const std::string nodes[2] = {video_node_of_card("handgrid-pair-cam0"),
+                                video_node_of_card("handgrid-pair-cam1")};
   ASSERT_FALSE(nodes[0].empty() || nodes[1].empty()) << "loopback cameras of devices.sh missing";
   UniqueFd outputs[2] = {UniqueFd(open_output(nodes[0])), UniqueFd(open_output(nodes[1]))};
   ASSERT_TRUE(outputs[0].valid() && outputs[1].valid()) << std::strerror(errno);
 
-  RecordingFeeder feeder({outputs[0].get(), outputs[1].get()}, {&yuyv[0], &yuyv[1]},
-                         recording.info().fps);
-  while (feeder.written() == 0 && !feeder.failed()) std::this_thread::sleep_for(2ms);
-  ASSERT_FALSE(feeder.failed()) << std::strerror(errno);
+  // One frame first, so the loopback nodes turn into cameras and capture can start streaming
+  // before the recording plays.
+  for (int c = 0; c < 2; ++c) {
+    ASSERT_EQ(::write(outputs[c].get(), yuyv[c][0].data(), yuyv[c][0].size()),
+              static_cast<ssize_t>(yuyv[c][0].size()))
+        << std::strerror(errno);
+  }
 
   // Raw YUYV out of the cameras, so each frame can be told by its bytes; a stall ends capture
   // once the feeder has played the whole recording.
   std::vector<Captured> captured[2];
+  std::atomic<int> streaming{0};
   auto capture = [&](int c) {
     drivers::V4l2CameraConfig config;
     config.device = nodes[c];
@@ -103,18 +108,27 @@ TEST(RecordingTracking, PositionsFromLoopbackCamerasMatchTheRecordingReadDirectl
     config.stall_timeout = 5000ms;
     drivers::V4l2Camera camera(config);
     camera.start();
+    ++streaming;
     drivers::CameraFrame frame;
     while (camera.next(frame, 10000ms) == drivers::CaptureStatus::frame) {
       const auto found = index_of[c].find(std::string_view(
           reinterpret_cast<const char*>(frame.image.data), frame.image.total() * 2));
       if (found == index_of[c].end()) continue;  // a frame torn by a late reader
+      // The priming frame comes again as the recording's first.
+      if (!captured[c].empty() && found->second <= captured[c].back().recording_index) continue;
       captured[c].push_back({frame, found->second});
       frame = {};
     }
   };
   std::thread t0(capture, 0), t1(capture, 1);
-  t0.join();
-  t1.join();
+  while (streaming < 2) std::this_thread::sleep_for(2ms);
+  {
+    RecordingFeeder feeder({outputs[0].get(), outputs[1].get()}, {&yuyv[0], &yuyv[1]},
+                           recording.info().fps);
+    t0.join();
+    t1.join();
+    EXPECT_FALSE(feeder.failed()) << std::strerror(errno);
+  }
   ASSERT_GE(captured[0].size(), yuyv[0].size() / 2) << "most frames should arrive";
   ASSERT_GE(captured[1].size(), yuyv[1].size() / 2);
 

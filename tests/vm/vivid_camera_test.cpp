@@ -91,7 +91,10 @@ TEST(VividCamera, TwoCamerasInYuyvDeliverBgrFramesThatPairByCaptureTime) {
   // vivid offers raw formats only: Motion-JPEG is tested through v4l2loopback.
   EXPECT_EQ(listing.find("MJPG"), std::string::npos) << listing;
 
-  V4l2Camera cam0(vivid_config(nodes[0])), cam1(vivid_config(nodes[1]));
+  // 320x180, vivid's smallest webcam size: a loaded emulated guest keeps its pace best.
+  V4l2CameraConfig config0 = vivid_config(nodes[0]), config1 = vivid_config(nodes[1]);
+  config0.mode = config1.mode = {CaptureFormat::yuyv, 320, 180, 30};
+  V4l2Camera cam0(config0), cam1(config1);
   cam0.start();
   cam1.start();
   ASSERT_EQ(cam0.health().state, CameraState::streaming) << cam0.health().detail;
@@ -100,7 +103,7 @@ TEST(VividCamera, TwoCamerasInYuyvDeliverBgrFramesThatPairByCaptureTime) {
   // Each camera captured in its own thread, as the daemon does.
   std::vector<CameraFrame> frames[2];
   auto capture = [&](V4l2Camera& camera, std::vector<CameraFrame>& out) {
-    for (int n = 0; n < 20; ++n) {
+    for (int n = 0; n < 40; ++n) {
       CameraFrame frame;
       if (camera.next(frame, kFrameTimeout) != CaptureStatus::frame) return;
       out.push_back(std::move(frame));
@@ -110,8 +113,8 @@ TEST(VividCamera, TwoCamerasInYuyvDeliverBgrFramesThatPairByCaptureTime) {
   std::thread t1(capture, std::ref(cam1), std::ref(frames[1]));
   t0.join();
   t1.join();
-  ASSERT_EQ(frames[0].size(), 20u);
-  ASSERT_EQ(frames[1].size(), 20u);
+  ASSERT_EQ(frames[0].size(), 40u);
+  ASSERT_EQ(frames[1].size(), 40u);
   for (const auto& side : frames) {
     expect_colour_bars(side.back().image);
     for (std::size_t i = 1; i < side.size(); ++i) {
@@ -145,14 +148,14 @@ TEST(VividCamera, TwoCamerasInYuyvDeliverBgrFramesThatPairByCaptureTime) {
                               << "\ncam1:" << times_of(frames[1]);
   EXPECT_EQ(2 * counted.pairs + counted.unpaired_dropped + counted.overflow_dropped +
                 pairer.pending(0) + pairer.pending(1),
-            40u);
+            80u);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     EXPECT_LE(std::abs(pairs[i].frames[0].t_us - pairs[i].frames[1].t_us), period_us / 2 + 1);
     if (i > 0) {
       EXPECT_GT(pairs[i].t_us, pairs[i - 1].t_us);
     }
   }
-  EXPECT_EQ(cam0.health().frames, 20u);
+  EXPECT_EQ(cam0.health().frames, 40u);
 }
 
 // vivid's webcam input has 320x180, 640x360, 640x480 and larger sizes, and no Motion-JPEG.

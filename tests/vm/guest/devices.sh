@@ -7,7 +7,7 @@ usage() {
   cat <<'USAGE'
 Usage: devices.sh --modules DIR (inside the test VM, as root)
 Creates vcan0 and vcan1, the gpio-sim chip handgrid-sim (lines light-running, light-degraded,
-light-fault, button), two vivid cameras and the v4l2loopback cameras /dev/video10 to 13. DIR holds the
+light-fault, button), two vivid cameras and the v4l2loopback cameras /dev/video10 to 14. DIR holds the
 irq_sim, gpio-sim and v4l2loopback modules tests/vm/build-image.sh built.
 USAGE
 }
@@ -48,13 +48,14 @@ create_vivid() {
 }
 
 # Loopback cameras that a writer feeds and capture code reads: /dev/video10 for synthetic
-# frames, /dev/video11 and 12 for the two cameras of simulated recordings (YUYV), /dev/video13
-# for Motion-JPEG frames. One per use, because a node keeps the format of its first writer.
+# frames, /dev/video11 for one camera of a simulated recording, /dev/video12 and 13 for both
+# cameras of one (YUYV), /dev/video14 for Motion-JPEG frames. One per test, because a node keeps
+# the format of its first writer and turns capture-only after it.
 create_loopback_camera() {
   modprobe videodev
-  insmod "$modules/v4l2loopback.ko" devices=4 video_nr=10,11,12,13 \
-    card_label=handgrid-loopback,handgrid-recording,handgrid-recording-cam1,handgrid-mjpeg \
-    exclusive_caps=1,1,1,1
+  insmod "$modules/v4l2loopback.ko" devices=5 video_nr=10,11,12,13,14 \
+    card_label=handgrid-loopback,handgrid-recording,handgrid-pair-cam0,handgrid-pair-cam1,handgrid-mjpeg \
+    exclusive_caps=1,1,1,1,1
 }
 
 modules=""
