@@ -14,13 +14,15 @@ add_executable(handgrid
   commands/train.cpp
   commands/evaluate.cpp
   commands/decode.cpp
+  commands/cams.cpp
   recognition_data.cpp
   workflow_plot.cpp
 )
 handgrid_target_defaults(handgrid)
 target_compile_definitions(handgrid PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid PRIVATE handgrid_base handgrid_formats handgrid_sim_motion
-                      handgrid_sim_render handgrid_tracker handgrid_daemon opencv_video)
+                      handgrid_sim_render handgrid_tracker handgrid_daemon handgrid_drivers
+                      opencv_video)
 install(TARGETS handgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The recogniser's default grammar, beside the binary in the build tree as in a prefix.

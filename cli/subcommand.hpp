@@ -25,5 +25,6 @@ int run_bench(const Arguments& args);
 int run_train(const Arguments& args);
 int run_evaluate(const Arguments& args);
 int run_decode(const Arguments& args);
+int run_cams(const Arguments& args);
 
 }  // namespace handgrid::cli

@@ -19,6 +19,7 @@ const std::vector<Subcommand>& subcommands() {
        run_evaluate},
       {"decode", "decode both hands' assembly steps from track.csv with a trained model",
        run_decode},
+      {"cams", "list the V4L2 cameras with their formats, sizes, rates and controls", run_cams},
   };
   return table;
 }

@@ -38,7 +38,9 @@ handgrid_add_vm_test(handgrid_vm_camera_tests
           recording_feeder.cpp v4l2_device.cpp
   LIBS handgrid_drivers handgrid_tracker handgrid_formats opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(handgrid_vm_camera_tests PRIVATE
-  HANDGRID_VM_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording")
+  HANDGRID_VM_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording"
+  HANDGRID_TOOL="$<TARGET_FILE:handgrid>")
+add_dependencies(handgrid_vm_camera_tests handgrid)
 
 add_test(NAME vm.image
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-image.sh --cache ${vm_cache})

@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
@@ -197,6 +198,22 @@ TEST(VividCamera, FallsBackToAnOfferedModeDeliversScaledI420AndLocksGain) {
   ASSERT_TRUE(log.contains("locked gain at ")) << log.lines.back();
   drivers::V4l2Device observer(nodes[0]);
   EXPECT_EQ(observer.control(V4L2_CID_AUTOGAIN), 0);
+}
+
+// What `handgrid cams` prints about the two vivid cameras.
+TEST(VividCamera, HandgridCamsListsBothCamerasWithFormatsAndControls) {
+  std::string output;
+  FILE* pipe = ::popen(HANDGRID_TOOL " cams", "r");
+  ASSERT_NE(pipe, nullptr);
+  char chunk[4096];
+  while (std::size_t n = std::fread(chunk, 1, sizeof chunk, pipe)) output.append(chunk, n);
+  ASSERT_EQ(::pclose(pipe), 0) << output;
+  for (const auto& node : video_nodes_of_driver("vivid")) {
+    EXPECT_NE(output.find(node + "\n  card vivid"), std::string::npos) << node << "\n" << output;
+  }
+  EXPECT_NE(output.find("YUYV (YUYV 4:2:2)"), std::string::npos) << output;
+  EXPECT_NE(output.find("640x480 @"), std::string::npos) << output;
+  EXPECT_NE(output.find("Gain (int)"), std::string::npos) << output;
 }
 
 std::uint32_t control_id_named(const std::string& node, const std::string& name) {
