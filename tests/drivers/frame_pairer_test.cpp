@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace handgrid::drivers {
 namespace {
 
@@ -58,6 +61,88 @@ TEST(FramePairer, ASilentCameraCostsDroppedFramesNotMemory) {
   ASSERT_TRUE(pair.has_value());
   EXPECT_EQ(pair->frames[0].t_us, 99 * 16667);
   EXPECT_EQ(pairer.counters().unpaired_dropped, 2u);  // the two older frames still held
+}
+
+// Two 60 Hz cameras with capture-time jitter of up to +-3 ms and a 2 ms offset, each missing
+// some frames: pushed in arrival order, as the daemon's tracking loop takes them.
+struct JitteredStreams {
+  static constexpr int kFrames = 200;
+  static constexpr std::int64_t kPeriodUs = 16667;
+  static bool present(int camera, int i) { return camera == 0 ? i % 11 != 5 : i % 7 != 3; }
+  static std::int64_t jitter_us(int camera, int i) {
+    // A fixed pseudo-random sequence in [-3000, 3000].
+    const unsigned h = static_cast<unsigned>(i * 2654435761u + camera * 40503u);
+    return static_cast<std::int64_t>(h % 6001) - 3000;
+  }
+  static std::int64_t t_us(int camera, int i) {
+    return i * kPeriodUs + (camera == 1 ? 2000 : 0) + jitter_us(camera, i);
+  }
+};
+
+TEST(FramePairer, JitteredStreamsWithMissingFramesPairOnlyFramesOfOneMoment) {
+  using S = JitteredStreams;
+  // Within one moment the gap is at most 2 + 3 + 3 = 8 ms; to a neighbouring moment at least
+  // 16.7 - 8 = 8.7 ms: half a period (8.333 ms) tells them apart.
+  FramePairer pairer(8333, 4);
+  std::vector<std::pair<std::int64_t, int>> arrivals;  // (time, camera), frame index in sequence
+  std::vector<CameraFrame> frames[2];
+  std::uint64_t both = 0, alone = 0;
+  for (int i = 0; i < S::kFrames; ++i) {
+    const bool p0 = S::present(0, i), p1 = S::present(1, i);
+    both += p0 && p1;
+    alone += p0 != p1;
+    for (int c = 0; c < 2; ++c) {
+      if (!S::present(c, i)) continue;
+      arrivals.emplace_back(S::t_us(c, i), c * 1000 + i);
+    }
+  }
+  std::sort(arrivals.begin(), arrivals.end());
+  std::vector<FramePair> pairs;
+  for (const auto& [t_us, code] : arrivals) {
+    CameraFrame frame = at(t_us);
+    frame.sequence = code % 1000;
+    pairer.push(static_cast<std::size_t>(code / 1000), frame);
+    while (auto pair = pairer.pop()) pairs.push_back(*pair);
+  }
+  ASSERT_EQ(pairs.size(), both);
+  for (const auto& pair : pairs) {
+    EXPECT_EQ(pair.frames[0].sequence, pair.frames[1].sequence) << "t " << pair.t_us;
+  }
+  // Every frame alone at its moment is dropped once its partner side has moved on; at most the
+  // last few can still be waiting.
+  const auto& c = pairer.counters();
+  EXPECT_EQ(c.overflow_dropped, 0u);
+  EXPECT_EQ(c.unpaired_dropped + pairer.pending(0) + pairer.pending(1), alone);
+  EXPECT_LE(pairer.pending(0) + pairer.pending(1), 1u);
+}
+
+TEST(FramePairer, ACameraShiftedBeyondTheToleranceIsPairedWithTheWrongMoment) {
+  // cam1's frames 10 ms late at 60 Hz: frame i of cam1 lies 10 ms after frame i of cam0 but only
+  // 6.7 ms before frame i+1. At half a period (8.333 ms) the pairer silently pairs each with the
+  // next moment (49 pairs, none of one moment); at 12 ms, with its own moment (50 of 50).
+  struct Case {
+    std::int64_t tolerance_us;
+    std::uint64_t pairs, same_moment;
+  };
+  for (const Case& expected : {Case{8333, 49, 0}, Case{12000, 50, 50}}) {
+    FramePairer pairer(expected.tolerance_us, 4);
+    std::uint64_t same_moment = 0;
+    auto take_pairs = [&] {
+      while (auto pair = pairer.pop()) {
+        same_moment += pair->frames[0].sequence == pair->frames[1].sequence;
+      }
+    };
+    for (int i = 0; i < 50; ++i) {
+      CameraFrame a = at(i * 16667), b = at(i * 16667 + 10000);
+      a.sequence = b.sequence = i;
+      pairer.push(0, a);
+      take_pairs();
+      pairer.push(1, b);
+      take_pairs();
+    }
+    EXPECT_EQ(pairer.counters().pairs, expected.pairs) << expected.tolerance_us;
+    EXPECT_EQ(same_moment, expected.same_moment) << expected.tolerance_us;
+  }
 }
 
 }  // namespace

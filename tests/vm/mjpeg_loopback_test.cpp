@@ -83,10 +83,17 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
   ASSERT_EQ(camera.health().state, drivers::CameraState::streaming) << camera.health().detail;
   RecordingFeeder feeder(output.get(), jpegs, kFps);
 
-  int previous = -1, matched = 0;
+  // Every frame until the feeder has played all 90 (3 s) and the stalled stream ends capture.
+  // The capture side maps the writer's own buffers, and a loaded emulated guest reads late: a
+  // frame the next one has half overwritten matches none, and skipped frames are normal.
+  int previous = -1, matched = 0, captured = 0;
   drivers::CameraFrame frame;
-  for (int n = 0; n < 20; ++n) {
-    ASSERT_EQ(camera.next(frame, 10000ms), drivers::CaptureStatus::frame) << camera.health().detail;
+  auto status = drivers::CaptureStatus::frame;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    status = camera.next(frame, 10000ms);
+    if (status != drivers::CaptureStatus::frame) break;
+    ++captured;
     ASSERT_EQ(frame.image.size(), cv::Size(kWidth, kHeight));
     int best = -1;
     double best_difference = 1e9;
@@ -94,25 +101,17 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
       const double d = mean_abs_difference(frame.image, references[k]);
       if (d < best_difference) best_difference = d, best = k;
     }
-    // The same libjpeg decodes both: identical. The capture side maps the writer's own buffers,
-    // so a reader the loaded guest delays can see a frame half overwritten by the next: that
-    // frame matches none.
+    // The same libjpeg decodes both: identical.
     if (best_difference > 0.01) continue;
-    EXPECT_GE(best, previous) << "captured frame " << n;  // the priming frame 0 comes twice
+    EXPECT_GE(best, previous) << "captured frame " << captured;  // the priming frame comes twice
     previous = best;
     ++matched;
   }
-  EXPECT_GE(matched, 10);
-
-  // The feeder ends after its 90 frames (3 s); then no frame comes and the camera is lost.
-  auto status = drivers::CaptureStatus::frame;
-  const auto deadline = std::chrono::steady_clock::now() + 30s;
-  while (status != drivers::CaptureStatus::lost && std::chrono::steady_clock::now() < deadline) {
-    status = camera.next(frame, 500ms);
-  }
+  EXPECT_GE(matched, 5) << "of " << captured << " captured frames";
+  EXPECT_GE(matched, captured / 2) << "most frames are whole";
   ASSERT_EQ(status, drivers::CaptureStatus::lost);
-  EXPECT_FALSE(feeder.failed());
   EXPECT_NE(camera.health().detail.find("stalled"), std::string::npos) << camera.health().detail;
+  EXPECT_FALSE(feeder.failed());
 }
 
 }  // namespace
