@@ -18,3 +18,12 @@ add_library(handgrid_drivers
 handgrid_target_defaults(handgrid_drivers)
 target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threads::Threads
                       PRIVATE opencv_imgproc PkgConfig::LIBJPEG)
+
+# The libcamera back end, optional: Debian 12's libcamera (0.0.3) is older than a Pi's own.
+option(HANDGRID_LIBCAMERA "Build the libcamera camera back end (libcamera-dev)" OFF)
+if(HANDGRID_LIBCAMERA)
+  pkg_check_modules(LIBCAMERA REQUIRED IMPORTED_TARGET libcamera)
+  target_sources(handgrid_drivers PRIVATE camera/libcamera/libcamera_camera.cpp)
+  target_link_libraries(handgrid_drivers PRIVATE PkgConfig::LIBCAMERA)
+  target_compile_definitions(handgrid_drivers PUBLIC HANDGRID_HAS_LIBCAMERA=1)
+endif()

@@ -207,6 +207,24 @@ void V4l2Camera::convert(const DequeuedBuffer& buffer, CameraFrame& out) {
   out.format = config_.output;
 }
 
+std::int64_t V4l2Camera::frame_time_us(const DequeuedBuffer& buffer) {
+  if (buffer.monotonic_timestamp) return buffer.t_us;
+  const std::int64_t now_us = monotonic_now_us();
+  // A driver that copies its writer's stamps (v4l2loopback) flags them as copied; a writer on
+  // the monotonic clock gives stamps of the last moments, which are as good as the kernel's.
+  const bool recent_monotonic = buffer.t_us <= now_us && now_us - buffer.t_us < 5'000'000;
+  if (!warned_timestamps_) {
+    std::ostringstream text;
+    text << "the driver does not flag its timestamps as monotonic (flags 0x" << std::hex
+         << buffer.timestamp_flags << std::dec << "); "
+         << (recent_monotonic ? "they are recent on the monotonic clock, so they are used"
+                              : "using the time frames are dequeued instead");
+    say(text.str());
+    warned_timestamps_ = true;
+  }
+  return recent_monotonic ? buffer.t_us : now_us;
+}
+
 CaptureStatus V4l2Camera::next(CameraFrame& out, std::chrono::milliseconds timeout) {
   if (!device_) return CaptureStatus::lost;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -256,17 +274,7 @@ CaptureStatus V4l2Camera::next(CameraFrame& out, std::chrono::milliseconds timeo
         for (const auto& line : lock_automatic_controls(*device_)) say(line);
       }
       if (!delivered) continue;
-      if (buffer.monotonic_timestamp) {
-        out.t_us = buffer.t_us;
-      } else {
-        // Pairing needs one clock for both cameras; the dequeue time is the best left.
-        if (!warned_timestamps_) {
-          say("the driver does not stamp frames on the monotonic clock; using the time they "
-              "were dequeued");
-          warned_timestamps_ = true;
-        }
-        out.t_us = monotonic_now_us();
-      }
+      out.t_us = frame_time_us(buffer);
       out.sequence = buffer.sequence;
       return CaptureStatus::frame;
     }

@@ -60,6 +60,8 @@ class V4l2Camera : public Camera {
  private:
   bool try_mode(const CaptureMode& mode, std::string& why_not);
   void convert(const DequeuedBuffer& buffer, CameraFrame& out);
+  // The capture time of a frame on CLOCK_MONOTONIC, microseconds.
+  std::int64_t frame_time_us(const DequeuedBuffer& buffer);
   void mark_lost(const std::string& reason);
   void set_state(CameraState state, const std::string& detail);
   void say(const std::string& line) const;

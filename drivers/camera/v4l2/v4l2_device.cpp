@@ -279,6 +279,7 @@ bool V4l2Device::dequeue(DequeuedBuffer& out) {
   out.t_us = static_cast<std::int64_t>(buf.timestamp.tv_sec) * 1'000'000 + buf.timestamp.tv_usec;
   out.monotonic_timestamp =
       (buf.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
+  out.timestamp_flags = buf.flags & (V4L2_BUF_FLAG_TIMESTAMP_MASK | V4L2_BUF_FLAG_TSTAMP_SRC_MASK);
   out.error = buf.flags & V4L2_BUF_FLAG_ERROR;
   return true;
 }

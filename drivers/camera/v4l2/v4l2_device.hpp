@@ -50,8 +50,9 @@ struct DequeuedBuffer {
   std::size_t bytes_used = 0;
   std::int64_t sequence = 0;
   std::int64_t t_us = 0;
-  bool monotonic_timestamp = false;  // V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC
-  bool error = false;                // V4L2_BUF_FLAG_ERROR: the data may be corrupt
+  bool monotonic_timestamp = false;   // V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC
+  std::uint32_t timestamp_flags = 0;  // the V4L2_BUF_FLAG_TIMESTAMP_MASK and TSTAMP_SRC bits
+  bool error = false;                 // V4L2_BUF_FLAG_ERROR: the data may be corrupt
 };
 
 // "YUYV", "MJPG": a fourcc as its four characters.
