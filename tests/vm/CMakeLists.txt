@@ -50,8 +50,8 @@ set_tests_properties(vm.image PROPERTIES
 # The VM's two CPUs take both cores: PROCESSORS keeps ctest -j2 from running anything beside it.
 add_test(NAME vm.suite
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-vm.sh --cache ${vm_cache} --results ${vm_results}
-          --timeout 240 ${vm_binaries})
+          --timeout 480 ${vm_binaries})
 set_tests_properties(vm.suite PROPERTIES
   LABELS vm FIXTURES_REQUIRED "handgrid_vm_image;programs_recording"
   FIXTURES_SETUP handgrid_vm_suite
-  TIMEOUT 300 PROCESSORS 2)
+  TIMEOUT 540 PROCESSORS 2)

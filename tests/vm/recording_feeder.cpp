@@ -17,7 +17,12 @@ std::vector<std::vector<unsigned char>> recording_as_yuyv(const formats::Recordi
     cv::Mat scaled, yuv;
     cv::resize(recording.read_image(camera, stamp.frame), scaled, cv::Size(width, height), 0, 0,
                cv::INTER_AREA);
-    cv::cvtColor(scaled, yuv, cv::COLOR_BGR2YUV);
+    // BT.601 with limited range (Y 16-235), what a UVC camera sends and what
+    // cv::COLOR_YUV2BGR_YUYV, and so the V4L2 back end, reads back.
+    static const cv::Matx34d kBgrToLimitedYuv(24.966 / 255, 128.553 / 255, 65.481 / 255, 16,   //
+                                              112.0 / 255, -74.203 / 255, -37.797 / 255, 128,  //
+                                              -18.214 / 255, -93.786 / 255, 112.0 / 255, 128);
+    cv::transform(scaled, yuv, kBgrToLimitedYuv);
     std::vector<unsigned char> packed(static_cast<std::size_t>(width) * height * 2);
     unsigned char* out = packed.data();
     for (int y = 0; y < height; ++y) {

@@ -13,7 +13,7 @@
 namespace handgrid::vm {
 
 // One camera's first max_frames frames of a recording as packed YUYV 4:2:2 (what a UVC camera
-// delivers), scaled to width x height.
+// delivers, BT.601 limited range), scaled to width x height.
 std::vector<std::vector<unsigned char>> recording_as_yuyv(
     const formats::RecordingReader& recording, std::size_t camera, int width, int height,
     std::size_t max_frames = std::numeric_limits<std::size_t>::max());

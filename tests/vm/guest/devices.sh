@@ -53,7 +53,8 @@ create_vivid() {
 # the format of its first writer and turns capture-only after it.
 create_loopback_camera() {
   modprobe videodev
-  insmod "$modules/v4l2loopback.ko" devices=5 video_nr=10,11,12,13,14 \
+  # Eight buffers (not two) give a reader the loaded guest delays room before the writer laps it.
+  insmod "$modules/v4l2loopback.ko" devices=5 max_buffers=8 video_nr=10,11,12,13,14 \
     card_label=handgrid-loopback,handgrid-recording,handgrid-pair-cam0,handgrid-pair-cam1,handgrid-mjpeg \
     exclusive_caps=1,1,1,1,1
 }
