@@ -194,7 +194,7 @@ TEST(RecordingTracking, PositionsFromLoopbackCamerasMatchTheRecordingReadDirectl
   // YUYV's shared chroma and its 8-bit round trip move skin pixels at the mask's edge only, so
   // most positions agree to millimetres; now and then the candidate stage picks a neighbouring
   // peak for one frame (docs/accuracy.md), a jump of up to a grid cell (5 cm). Measured over
-  // 172 positions: median 3.1 mm, 90th percentile 14.5 mm, largest 44.8 mm.
+  // 116 positions of 60 pairs: median 3.1 mm, 90th percentile 14.4 mm, largest 23.8 mm.
   std::sort(differences_m.begin(), differences_m.end());
   const double median_m = differences_m[differences_m.size() / 2];
   const double p90_m = differences_m[differences_m.size() * 9 / 10];
