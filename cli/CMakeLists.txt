@@ -20,6 +20,7 @@ add_executable(handgrid
   commands/calibrate_inputs.cpp
   commands/calibrate_intrinsics.cpp
   commands/calibrate_simulate.cpp
+  commands/cams.cpp
   recognition_data.cpp
   workflow_plot.cpp
 )
@@ -27,6 +28,7 @@ handgrid_target_defaults(handgrid)
 target_compile_definitions(handgrid PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid PRIVATE handgrid_base handgrid_formats handgrid_sim_motion
                       handgrid_sim_render handgrid_tracker handgrid_daemon handgrid_calibration
+                      handgrid_drivers
                       opencv_video)
 install(TARGETS handgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -30,5 +30,6 @@ int run_calibrate_intrinsics(const Arguments& args);
 int run_calibrate_extrinsics(const Arguments& args);
 int run_calibrate_check(const Arguments& args);
 int run_calibrate_simulate(const Arguments& args);
+int run_cams(const Arguments& args);
 
 }  // namespace handgrid::cli

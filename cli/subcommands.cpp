@@ -21,6 +21,7 @@ const std::vector<Subcommand>& subcommands() {
        run_decode},
       {"calibrate", "calibrate the cameras after mounting: intrinsics, extrinsics, check",
        run_calibrate},
+      {"cams", "list the V4L2 cameras with their formats, sizes, rates and controls", run_cams},
   };
   return table;
 }
