@@ -19,6 +19,9 @@ struct HmmTrainingOptions {
   int max_iterations = 25;
   // Stop when the log likelihood per frame improves by less than this (nats).
   double tolerance_per_frame = 1e-4;
+  // Composite training: an action gets a variant model per predecessor action seen before at
+  // least this many of its segments (composite_hmm.hpp); 0 trains one model per action.
+  int context_min_segments = 0;
 };
 
 struct HmmTrainingReport {

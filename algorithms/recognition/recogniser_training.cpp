@@ -2,6 +2,7 @@
 
 #include "algorithms/recognition/workflow_features.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -23,38 +24,86 @@ CompositeHmm train_composite_hmm(const HandGrammar& grammar,
                                  const HmmTrainingOptions& options,
                                  const std::function<void(int done, int total)>& progress) {
   const int n_actions = static_cast<int>(grammar.actions.size());
+  // Per action, its segments with the index of the action before them (-1 at the start).
   std::vector<std::vector<Segment>> segments(n_actions);
-  // Per sequence, the action index of each segment in order.
-  std::vector<std::vector<int>> runs(features.size());
+  std::vector<std::vector<int>> previous(n_actions);
   for (std::size_t q = 0; q < features.size(); ++q) {
     const auto& l = labels[q];
     if (static_cast<Eigen::Index>(l.size()) != features[q].cols()) {
       throw std::invalid_argument("train_composite_hmm: one label per frame expected");
     }
     std::size_t begin = 0;
+    int before = -1;
     for (std::size_t t = 1; t <= l.size(); ++t) {
       if (t < l.size() && l[t] == l[begin]) continue;
       const int a = grammar.index_of(l[begin]);
       if (a >= 0) {
-        runs[q].push_back(a);
         segments[a].push_back({static_cast<int>(q), static_cast<Eigen::Index>(begin),
                                static_cast<Eigen::Index>(t - begin)});
+        previous[a].push_back(before);
+        before = a;
       }
       begin = t;
     }
   }
-  CompositeHmm model;
+  // The models: per action the general one, trained on all its segments, then its variants.
+  struct Unit {
+    int action;
+    int after;  // -1 for the general model
+  };
+  std::vector<Unit> units;
   for (int a = 0; a < n_actions; ++a) {
     if (segments[a].empty()) {
       throw std::invalid_argument("train_composite_hmm: no labelled segment of '" +
                                   std::string(action_name(grammar.actions[a])) + "'");
     }
+    units.push_back({a, -1});
+    if (options.context_min_segments <= 0) continue;
+    for (int p = 0; p < n_actions; ++p) {
+      if (std::count(previous[a].begin(), previous[a].end(), p) >= options.context_min_segments) {
+        units.push_back({a, p});
+      }
+    }
+  }
+  const auto unit_of = [&](int a, int p) {
+    int general = -1;
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      if (units[u].action != a) continue;
+      if (units[u].after == p && p >= 0) return static_cast<int>(u);
+      if (units[u].after < 0) general = static_cast<int>(u);
+    }
+    return general;
+  };
+  // Per sequence, the model index of each segment in order.
+  std::vector<std::vector<int>> runs(features.size());
+  {
+    std::vector<std::size_t> next(n_actions, 0);
+    std::vector<std::vector<std::pair<std::size_t, int>>> ordered(features.size());
+    for (int a = 0; a < n_actions; ++a) {
+      for (std::size_t k = 0; k < segments[a].size(); ++k) {
+        const Segment& g = segments[a][k];
+        ordered[g.sequence].push_back({static_cast<std::size_t>(g.begin), unit_of(a, previous[a][k])});
+      }
+    }
+    for (std::size_t q = 0; q < ordered.size(); ++q) {
+      std::sort(ordered[q].begin(), ordered[q].end());
+      for (const auto& [begin, u] : ordered[q]) runs[q].push_back(u);
+    }
+  }
+  CompositeHmm model;
+  const int total = static_cast<int>(units.size());
+  for (int u = 0; u < total; ++u) {
+    const int a = units[u].action;
     std::vector<Eigen::MatrixXd> data;
-    for (const Segment& g : segments[a]) {
+    for (std::size_t k = 0; k < segments[a].size(); ++k) {
+      if (units[u].after >= 0 && previous[a][k] != units[u].after) continue;
+      const Segment& g = segments[a][k];
       data.push_back(features[g.sequence].middleCols(g.begin, g.length));
     }
-    model.actions.push_back({grammar.actions[a], train_left_right_hmm(data, options)});
-    if (progress) progress(a + 1, n_actions);
+    ActionHmm model_of_unit{grammar.actions[a], train_left_right_hmm(data, options), {}};
+    if (units[u].after >= 0) model_of_unit.after = grammar.actions[units[u].after];
+    model.actions.push_back(std::move(model_of_unit));
+    if (progress) progress(u + 1, total);
   }
   estimate_action_transitions(model, grammar, runs);
   return model;

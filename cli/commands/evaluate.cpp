@@ -112,6 +112,9 @@ int run_evaluate(const Arguments& args) {
       .option("states", "N", "states per action HMM", "6")
       .option("variance-floor", "V", "variance floor in normalised feature units", "0.2")
       .option("smoothing", "H", "half-width in frames of the smoothing before each difference", "2")
+      .option("context-min", "N",
+              "variant models per predecessor action seen before at least N segments (0: none)",
+              "0")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string())
@@ -123,6 +126,7 @@ int run_evaluate(const Arguments& args) {
   recognition::HmmTrainingOptions options;
   options.states = static_cast<int>(cli.get_int("states", 2, 30));
   options.variance_floor = cli.get_double("variance-floor", 1e-3, 10.0);
+  options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
   const double latency_s = cli.get_double("latency", 0.0, 10.0);
   const auto subjects = dataset.subjects();
   const int folds =
