@@ -5,7 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include <deque>
+#include "algorithms/recognition/ring_queue.hpp"
+
 #include <vector>
 
 namespace handgrid::recognition {
@@ -26,7 +27,7 @@ class CentredFilter {
 
   std::vector<double> weights_;
   int half_width_;
-  std::deque<cv::Vec3d> window_;  // inputs from index window_start_ on
+  RingQueue<cv::Vec3d> window_;  // inputs from index window_start_ on
   long long window_start_ = 0;
   long long received_ = 0;
   long long emitted_ = 0;

@@ -37,7 +37,8 @@ FloatEmissionScores::FloatEmissionScores(const CompositeHmm& model) {
   }
 }
 
-void FloatEmissionScores::compute(const Eigen::VectorXd& x, std::vector<double>& out) const {
+void FloatEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  std::vector<double>& out) const {
   out.resize(mean_.size());
   for (std::size_t i = 0; i < mean_.size(); ++i) {
     out[i] = log_normaliser_[i] -
@@ -62,7 +63,8 @@ FixedEmissionScores::FixedEmissionScores(const CompositeHmm& model) {
   }
 }
 
-void FixedEmissionScores::compute(const Eigen::VectorXd& x, std::vector<std::int32_t>& out) const {
+void FixedEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  std::vector<std::int32_t>& out) const {
   // diff^2 is in 2^-16, the weight in 2^-16: the product is in 2^-32 nat, and a score unit is
   // 2^-10 nat, so the sum is shifted right by 22.
   constexpr int kShift = 2 * kFeatureFractionBits + kWeightFractionBits - 10;

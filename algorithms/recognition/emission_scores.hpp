@@ -16,7 +16,7 @@ class FloatEmissionScores {
  public:
   explicit FloatEmissionScores(const CompositeHmm& model);
   // x is a normalised feature vector; out gets one score per trellis state.
-  void compute(const Eigen::VectorXd& x, std::vector<double>& out) const;
+  void compute(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<double>& out) const;
 
  private:
   std::vector<Eigen::VectorXd> mean_;
@@ -32,7 +32,7 @@ inline constexpr int kMaxFixedDimension = 64;
 class FixedEmissionScores {
  public:
   explicit FixedEmissionScores(const CompositeHmm& model);
-  void compute(const Eigen::VectorXd& x, std::vector<std::int32_t>& out) const;
+  void compute(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::int32_t>& out) const;
   int dimension() const { return dimension_; }
 
  private:

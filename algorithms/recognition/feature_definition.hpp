@@ -8,6 +8,7 @@
 
 #include "algorithms/recognition/hand_side.hpp"
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -24,6 +25,12 @@ struct ZoneBox {
 };
 
 inline constexpr int kKinematicDimensions = 9;  // velocity, acceleration, jerk; x y z each
+
+// One frame's feature vector. Its storage is inline (at most kMaxFeatureDimension values), so
+// that streaming features allocates nothing per frame.
+inline constexpr int kMaxFeatureDimension = 64;
+using FeatureVector =
+    Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxFeatureDimension, 1>;
 
 struct FeatureDefinition {
   double fps = 60.0;

@@ -31,8 +31,4 @@ Eigen::MatrixXd FeatureNormalisation::apply(const Eigen::MatrixXd& features) con
   return (features.colwise() - mean).array().colwise() / scale.array();
 }
 
-Eigen::VectorXd FeatureNormalisation::apply_one(const Eigen::VectorXd& feature) const {
-  return (feature - mean).array() / scale.array();
-}
-
 }  // namespace handgrid::recognition

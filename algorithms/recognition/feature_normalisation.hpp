@@ -15,7 +15,6 @@ struct FeatureNormalisation {
   static FeatureNormalisation fit(const std::vector<Eigen::MatrixXd>& sequences);
   // Columns are frames.
   Eigen::MatrixXd apply(const Eigen::MatrixXd& features) const;
-  Eigen::VectorXd apply_one(const Eigen::VectorXd& feature) const;
 };
 
 }  // namespace handgrid::recognition

@@ -40,8 +40,7 @@ std::optional<LagDecision> FixedLagDecoder<Score>::push(const std::vector<Score>
   if (frames_ == 0) {
     step_.start(emission);
   } else {
-    backpointers_.emplace_back();
-    step_.advance(emission, backpointers_.back());
+    step_.advance(emission, backpointers_.push_slot());
     if (static_cast<int>(backpointers_.size()) > lag_) backpointers_.pop_front();
   }
   ++frames_;

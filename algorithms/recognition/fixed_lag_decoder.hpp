@@ -3,11 +3,11 @@
 // exactly lag frames; with a lag at least the sequence length it equals offline Viterbi.
 #pragma once
 
+#include "algorithms/recognition/ring_queue.hpp"
 #include "algorithms/recognition/trellis.hpp"
 #include "algorithms/recognition/viterbi_step.hpp"
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -40,7 +40,7 @@ class FixedLagDecoder {
   const Trellis<Score>& trellis_;
   int lag_;
   ViterbiStep<Score> step_;
-  std::deque<std::vector<std::int16_t>> backpointers_;  // newest last, at most lag
+  RingQueue<std::vector<std::int16_t>> backpointers_;  // newest last, at most lag
   long long frames_ = 0;
   long long decided_ = 0;
   std::vector<int> origin_;

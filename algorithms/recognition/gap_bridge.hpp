@@ -6,7 +6,8 @@
 
 #include <opencv2/core.hpp>
 
-#include <deque>
+#include "algorithms/recognition/ring_queue.hpp"
+
 #include <optional>
 #include <vector>
 
@@ -23,7 +24,7 @@ class GapBridge {
   void release_front(std::vector<cv::Vec3d>& out);
 
   int max_gap_;
-  std::deque<std::optional<cv::Vec3d>> pending_;
+  RingQueue<std::optional<cv::Vec3d>> pending_;
   std::optional<cv::Vec3d> last_released_;
 };
 

@@ -22,16 +22,20 @@ HandFeatureStream::HandFeatureStream(const FeatureDefinition& definition, HandSi
   }
 }
 
-void HandFeatureStream::drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen::VectorXd>& out,
-                              bool finishing) {
-  std::vector<cv::Vec3d> v, a, j;
-  for (const cv::Vec3d& p : bridged) {
+void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
+  std::vector<cv::Vec3d>& v = stage_v_;
+  std::vector<cv::Vec3d>& a = stage_a_;
+  std::vector<cv::Vec3d>& j = stage_j_;
+  v.clear();
+  a.clear();
+  j.clear();
+  for (const cv::Vec3d& p : bridged_) {
     positions_.push_back(p);
     for (std::size_t z = 0; z < zones_.size(); ++z) {
       frames_in_zone_[z] =
           zones_[z].contains(p) ? std::min(frames_in_zone_[z] + 1.0, dwell_cap_frames_) : 0.0;
     }
-    dwell_frames_.push_back(frames_in_zone_);
+    dwell_frames_.push_slot() = frames_in_zone_;
     velocity_.push(p, v);
   }
   if (finishing) velocity_.finish(v);
@@ -46,7 +50,7 @@ void HandFeatureStream::drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen
   }
   if (finishing) jerk_.finish(j);
   for (const cv::Vec3d& x : j) {
-    Eigen::VectorXd f(dimension_);
+    FeatureVector f(dimension_);
     for (int i = 0; i < 3; ++i) {
       f[i] = velocities_.front()[i];
       f[3 + i] = accelerations_.front()[i];
@@ -58,7 +62,7 @@ void HandFeatureStream::drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen
         f[9 + static_cast<int>(zones_.size() + z)] = dwell_frames_.front()[z] / fps_;
       }
     }
-    out.push_back(std::move(f));
+    out.push_back(f);
     positions_.pop_front();
     dwell_frames_.pop_front();
     velocities_.pop_front();
@@ -67,16 +71,16 @@ void HandFeatureStream::drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen
 }
 
 void HandFeatureStream::push(const std::optional<cv::Vec3d>& position_m,
-                             std::vector<Eigen::VectorXd>& out) {
-  std::vector<cv::Vec3d> bridged;
-  bridge_.push(position_m, bridged);
-  drain(bridged, out, false);
+                             std::vector<FeatureVector>& out) {
+  bridged_.clear();
+  bridge_.push(position_m, bridged_);
+  drain(out, false);
 }
 
-void HandFeatureStream::finish(std::vector<Eigen::VectorXd>& out) {
-  std::vector<cv::Vec3d> bridged;
-  bridge_.finish(bridged);
-  drain(bridged, out, true);
+void HandFeatureStream::finish(std::vector<FeatureVector>& out) {
+  bridged_.clear();
+  bridge_.finish(bridged_);
+  drain(out, true);
 }
 
 std::vector<ZoneBox> zones_named(const std::vector<std::string>& names,

@@ -5,11 +5,11 @@
 #include "algorithms/recognition/centred_filter.hpp"
 #include "algorithms/recognition/feature_definition.hpp"
 #include "algorithms/recognition/gap_bridge.hpp"
+#include "algorithms/recognition/ring_queue.hpp"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -22,11 +22,11 @@ class HandFeatureStream {
 
   // position_m is empty for a frame where the tracker has no hand. Completed feature vectors
   // (hand_dimension(hand) rows) are appended to out, in frame order.
-  void push(const std::optional<cv::Vec3d>& position_m, std::vector<Eigen::VectorXd>& out);
-  void finish(std::vector<Eigen::VectorXd>& out);
+  void push(const std::optional<cv::Vec3d>& position_m, std::vector<FeatureVector>& out);
+  void finish(std::vector<FeatureVector>& out);
 
  private:
-  void drain(std::vector<cv::Vec3d>& bridged, std::vector<Eigen::VectorXd>& out, bool finishing);
+  void drain(std::vector<FeatureVector>& out, bool finishing);
 
   int dimension_;
   bool zone_dwell_;
@@ -39,10 +39,12 @@ class HandFeatureStream {
   CentredFilter acceleration_;
   CentredFilter jerk_;
   // Per frame not yet complete: bridged position, then velocity and acceleration when known.
-  std::deque<cv::Vec3d> positions_;
-  std::deque<std::vector<double>> dwell_frames_;
-  std::deque<cv::Vec3d> velocities_;
-  std::deque<cv::Vec3d> accelerations_;
+  RingQueue<cv::Vec3d> positions_;
+  RingQueue<std::vector<double>> dwell_frames_;
+  RingQueue<cv::Vec3d> velocities_;
+  RingQueue<cv::Vec3d> accelerations_;
+  // Each stage's output of the frame being pushed, kept so that their capacity is reused.
+  std::vector<cv::Vec3d> bridged_, stage_v_, stage_a_, stage_j_;
 };
 
 // Picks the boxes named by `names`; throws std::invalid_argument naming a missing one.

@@ -82,7 +82,8 @@ CompositeHmm train_composite_hmm(const HandGrammar& grammar,
     for (int a = 0; a < n_actions; ++a) {
       for (std::size_t k = 0; k < segments[a].size(); ++k) {
         const Segment& g = segments[a][k];
-        ordered[g.sequence].push_back({static_cast<std::size_t>(g.begin), unit_of(a, previous[a][k])});
+        ordered[g.sequence].push_back(
+            {static_cast<std::size_t>(g.begin), unit_of(a, previous[a][k])});
       }
     }
     for (std::size_t q = 0; q < ordered.size(); ++q) {

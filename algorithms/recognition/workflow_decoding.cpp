@@ -35,7 +35,7 @@ struct Kernel {
       : trellis(make_trellis<Score>(hmm)), emissions(hmm), decoder(trellis, lag) {}
   Kernel(const Kernel&) = delete;
   Kernel& operator=(const Kernel&) = delete;
-  std::optional<LagDecision> push(const Eigen::VectorXd& x) {
+  std::optional<LagDecision> push(const Eigen::Ref<const Eigen::VectorXd>& x) {
     emissions.compute(x, scores);
     return decoder.push(scores);
   }
@@ -73,7 +73,7 @@ class OnlineWorkflowDecoder::HandEngine {
     }
   }
 
-  void push(const Eigen::VectorXd& x, OnlineDecoding& out) {
+  void push(const Eigen::Ref<const Eigen::VectorXd>& x, OnlineDecoding& out) {
     const auto d = std::visit([&](auto& k) { return k->push(x); }, kernel_);
     if (d) emit(*d, out);
   }
@@ -124,12 +124,13 @@ int OnlineWorkflowDecoder::latency_frames() const {
   return model_.features.lookahead_frames() + lag_frames_;
 }
 
-void OnlineWorkflowDecoder::decode(const std::vector<Eigen::VectorXd>& features,
+void OnlineWorkflowDecoder::decode(const std::vector<FeatureVector>& features,
                                    OnlineWorkflowOutput& out) {
-  for (const Eigen::VectorXd& f : features) {
-    const Eigen::VectorXd x = model_.normalisation.apply_one(f);
-    engines_[0]->push(x, out.left);
-    engines_[1]->push(x, out.right);
+  const FeatureNormalisation& n = model_.normalisation;
+  for (const FeatureVector& f : features) {
+    normalised_ = ((f - n.mean).array() / n.scale.array()).matrix();
+    engines_[0]->push(normalised_, out.left);
+    engines_[1]->push(normalised_, out.right);
   }
 }
 

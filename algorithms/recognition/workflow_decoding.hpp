@@ -81,13 +81,14 @@ class OnlineWorkflowDecoder {
 
  private:
   class HandEngine;
-  void decode(const std::vector<Eigen::VectorXd>& features, OnlineWorkflowOutput& out);
+  void decode(const std::vector<FeatureVector>& features, OnlineWorkflowOutput& out);
 
   const RecognitionModel& model_;
   WorkflowFeatureStream features_;
   int lag_frames_ = 0;
   std::unique_ptr<HandEngine> engines_[2];
-  std::vector<Eigen::VectorXd> pending_;
+  std::vector<FeatureVector> pending_;
+  FeatureVector normalised_;
 };
 
 }  // namespace handgrid::recognition

@@ -19,15 +19,15 @@ class WorkflowFeatureStream {
                         const std::vector<ZoneBox>& workspace_zones);
 
   void push(const std::optional<cv::Vec3d>& left_m, const std::optional<cv::Vec3d>& right_m,
-            std::vector<Eigen::VectorXd>& out);
-  void finish(std::vector<Eigen::VectorXd>& out);
+            std::vector<FeatureVector>& out);
+  void finish(std::vector<FeatureVector>& out);
 
  private:
-  void join(std::vector<Eigen::VectorXd>& out);
+  void join(std::vector<FeatureVector>& out);
 
   HandFeatureStream left_;
   HandFeatureStream right_;
-  std::vector<Eigen::VectorXd> left_out_, right_out_;
+  std::vector<FeatureVector> left_out_, right_out_;
 };
 
 // One column per frame; left_m and right_m have the same length.

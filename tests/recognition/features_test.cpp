@@ -143,7 +143,7 @@ TEST(WorkflowFeatureStream, EmitsEachFrameLookaheadFramesLater) {
   const FeatureDefinition d = default_feature_definition();
   ASSERT_EQ(d.lookahead_frames(), 2 + 3 * 3);
   WorkflowFeatureStream stream(d, kZones);
-  std::vector<Eigen::VectorXd> out;
+  std::vector<FeatureVector> out;
   for (int t = 0; t < 30; ++t) {
     stream.push(cv::Vec3d(0.6, 0.1, 0.1), cv::Vec3d(1.1, 0.1, 0.1), out);
     EXPECT_EQ(static_cast<int>(out.size()), std::max(0, t + 1 - d.lookahead_frames()));

@@ -34,7 +34,7 @@ CompositeHmm peer_model(int dim) {
   const Action actions[] = {Action::idle, Action::reach_bolt, Action::assemble};
   const int sizes[] = {2, 3, 3};
   for (int a = 0; a < 3; ++a) {
-    ActionHmm ah{actions[a], {}};
+    ActionHmm ah{actions[a], {}, {}};
     for (int i = 0; i < sizes[a]; ++i) {
       GaussianState s;
       s.mean = Eigen::VectorXd(dim);

@@ -41,7 +41,7 @@ TEST(Grammar, LeftHandHasNoCubes) {
 TEST(ActionTransitions, CountedWithOnePseudoCountPerAllowedPair) {
   const HandGrammar g = test_models::tower_grammar().left;
   CompositeHmm m;
-  for (const Action a : g.actions) m.actions.push_back({a, {}});
+  for (const Action a : g.actions) m.actions.push_back({a, {}, {}});
   // Segments idle, reach_bolt, grasp_bolt, retract_bolt, assemble (entries 0 1 2 3 4).
   estimate_action_transitions(m, g, {{0, 1, 2, 3, 4}});
   // idle may go to reach_bolt and assemble (retract_bolt and grasp_bolt are mid-chain): counts

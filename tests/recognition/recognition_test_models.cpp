@@ -27,9 +27,9 @@ Grammar tower_grammar() {
 
 CompositeHmm two_action_model() {
   CompositeHmm m;
-  ActionHmm idle{Action::idle, {}};
+  ActionHmm idle{Action::idle, {}, {}};
   idle.hmm.states = {state_1d(0.0, 1.0, 0.9, 0.1, 0.0)};
-  ActionHmm assemble{Action::assemble, {}};
+  ActionHmm assemble{Action::assemble, {}, {}};
   assemble.hmm.states = {state_1d(4.0, 1.0, 0.9, 0.1, 0.0)};
   m.actions = {idle, assemble};
   m.action_transition = Eigen::MatrixXd(2, 2);
