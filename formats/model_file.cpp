@@ -50,24 +50,30 @@ void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
   out << YAML::EndMap;
 }
 
+// How initial and transitions name a model: its action, and for a context-dependent variant
+// "<action> after <previous action>".
+std::string model_name(const recognition::ActionHmm& a) {
+  std::string name(action_name(a.action));
+  if (a.after) name += " after " + std::string(action_name(*a.after));
+  return name;
+}
+
 void emit_hand(YAML::Emitter& out, const CompositeHmm& hmm) {
   out << YAML::BeginMap;
   const auto& actions = hmm.actions;
   out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap;
   for (std::size_t a = 0; a < actions.size(); ++a) {
-    out << YAML::Key << std::string(action_name(actions[a].action)) << YAML::Value
+    out << YAML::Key << model_name(actions[a]) << YAML::Value
         << hmm.initial[static_cast<Eigen::Index>(a)];
   }
   out << YAML::EndMap;
   out << YAML::Key << "transitions" << YAML::Value << YAML::BeginMap;
   for (std::size_t a = 0; a < actions.size(); ++a) {
-    out << YAML::Key << std::string(action_name(actions[a].action)) << YAML::Value << YAML::Flow
-        << YAML::BeginMap;
+    out << YAML::Key << model_name(actions[a]) << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (std::size_t b = 0; b < actions.size(); ++b) {
       const double p =
           hmm.action_transition(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
-      if (p > 0)
-        out << YAML::Key << std::string(action_name(actions[b].action)) << YAML::Value << p;
+      if (p > 0) out << YAML::Key << model_name(actions[b]) << YAML::Value << p;
     }
     out << YAML::EndMap;
   }
@@ -75,8 +81,9 @@ void emit_hand(YAML::Emitter& out, const CompositeHmm& hmm) {
   out << YAML::Key << "actions" << YAML::Value << YAML::BeginSeq;
   for (const auto& a : actions) {
     out << YAML::BeginMap << YAML::Key << "action" << YAML::Value
-        << std::string(action_name(a.action)) << YAML::Key << "states" << YAML::Value
-        << YAML::BeginSeq;
+        << std::string(action_name(a.action));
+    if (a.after) out << YAML::Key << "after" << YAML::Value << std::string(action_name(*a.after));
+    out << YAML::Key << "states" << YAML::Value << YAML::BeginSeq;
     for (const auto& s : a.hmm.states) {
       out << YAML::BeginMap;
       out << YAML::Key << "stay" << YAML::Value << s.stay;
@@ -157,19 +164,45 @@ CompositeHmm parse_hand(const YamlMap& hand, const recognition::HandGrammar& gra
                         const std::string& side, int d) {
   CompositeHmm m;
   const YAML::Node actions = hand.required("actions", "a list of action HMMs");
-  if (!actions.IsSequence() || actions.size() != grammar.actions.size()) {
-    hand.fail(actions, side + " actions must list one HMM per grammar action, in its order");
+  if (!actions.IsSequence() || actions.size() < grammar.actions.size()) {
+    hand.fail(actions, side + " actions must list one HMM per grammar action, in its order, " +
+                           "each followed by its variants (after: ...) if any");
   }
+  std::size_t general = 0;  // grammar actions met so far
   for (std::size_t a = 0; a < actions.size(); ++a) {
-    const YamlMap entry(actions[a], hand.file(), "action", "{action, states: [...]}");
+    const YamlMap entry(actions[a], hand.file(), "action", "{action, [after,] states: [...]}");
     const std::string name = entry.text("action", "an action name");
-    if (name != action_name(grammar.actions[a])) {
-      entry.fail(entry.required("action", "an action name"),
-                 "action '" + name + "' where the grammar has '" +
-                     std::string(action_name(grammar.actions[a])) + "'");
-    }
     recognition::ActionHmm ah;
-    ah.action = grammar.actions[a];
+    if (entry.has("after")) {
+      const std::string after = entry.text("after", "an action name");
+      const auto previous = parse_action(after);
+      if (general == 0 || name != action_name(grammar.actions[general - 1])) {
+        entry.fail(entry.required("action", "an action name"),
+                   "variant of '" + name + "' does not follow the HMM of '" + name + "'");
+      }
+      if (!previous || !grammar.allows(*previous, grammar.actions[general - 1])) {
+        entry.fail(entry.required("after", "an action name"),
+                   "the grammar does not allow " + after + " -> " + name);
+      }
+      for (const recognition::ActionHmm& seen : m.actions) {
+        if (seen.action == grammar.actions[general - 1] && seen.after == previous) {
+          entry.fail(entry.required("after", "an action name"),
+                     "a second variant of " + name + " after " + after);
+        }
+      }
+      ah.action = grammar.actions[general - 1];
+      ah.after = previous;
+    } else {
+      if (general >= grammar.actions.size() || name != action_name(grammar.actions[general])) {
+        entry.fail(entry.required("action", "an action name"),
+                   "action '" + name + "' where the grammar has '" +
+                       (general < grammar.actions.size()
+                            ? std::string(action_name(grammar.actions[general]))
+                            : std::string("no more actions")) +
+                       "'");
+      }
+      ah.action = grammar.actions[general++];
+    }
     const YAML::Node states = entry.required("states", "a list of states");
     if (!states.IsSequence() || states.size() == 0) entry.fail(states, "states is empty");
     for (const YAML::Node& sn : states) {
@@ -191,21 +224,28 @@ CompositeHmm parse_hand(const YamlMap& hand, const recognition::HandGrammar& gra
     }
     m.actions.push_back(std::move(ah));
   }
+  if (general != grammar.actions.size()) {
+    hand.fail(actions, side + " actions must list one HMM per grammar action, in its order");
+  }
 
-  const int n = static_cast<int>(grammar.actions.size());
+  const int n = static_cast<int>(m.actions.size());
   auto action_index = [&](const YamlMap& map, const YAML::Node& key_node) {
     const std::string name = yaml_scalar(key_node, "action", map.file(), "an action name");
-    const auto action = parse_action(name);
-    const int i = action ? grammar.index_of(*action) : -1;
-    if (i < 0) map.fail(key_node, "'" + name + "' is not an action of the " + side + " hand");
-    return i;
+    for (int i = 0; i < n; ++i) {
+      if (model_name(m.actions[i]) == name) return i;
+    }
+    map.fail(key_node, "'" + name + "' is not an action HMM of the " + side + " hand");
+    return -1;
   };
   m.initial = Eigen::VectorXd::Zero(n);
   const YAML::Node initial = hand.required("initial", "{action: probability}");
   if (!initial.IsMap()) hand.fail(initial, "initial is not a mapping of action to probability");
   for (const auto& kv : initial) {
-    m.initial[action_index(hand, kv.first)] =
-        yaml_finite_number(kv.second, "initial", hand.file(), "a probability");
+    const int i = action_index(hand, kv.first);
+    m.initial[i] = yaml_finite_number(kv.second, "initial", hand.file(), "a probability");
+    if (m.initial[i] > 0 && !m.may_start(i)) {
+      hand.fail(kv.first, "a variant (after: ...) cannot start a sequence");
+    }
   }
   m.action_transition = Eigen::MatrixXd::Zero(n, n);
   const YAML::Node transitions = hand.required("transitions", "{from: {to: probability}}");
@@ -215,10 +255,9 @@ CompositeHmm parse_hand(const YamlMap& hand, const recognition::HandGrammar& gra
     if (!row.second.IsMap()) hand.fail(row.second, "a transitions row is not a mapping");
     for (const auto& kv : row.second) {
       const int to = action_index(hand, kv.first);
-      if (!grammar.allows(grammar.actions[from], grammar.actions[to])) {
-        hand.fail(kv.first, "the grammar does not allow " +
-                                std::string(action_name(grammar.actions[from])) + " -> " +
-                                std::string(action_name(grammar.actions[to])));
+      if (!m.allows(grammar, from, to)) {
+        hand.fail(kv.first, "the grammar does not allow " + model_name(m.actions[from]) + " -> " +
+                                model_name(m.actions[to]));
       }
       m.action_transition(from, to) =
           yaml_finite_number(kv.second, "transition", hand.file(), "a probability");

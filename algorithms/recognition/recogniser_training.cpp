@@ -104,7 +104,8 @@ CompositeHmm train_composite_hmm(const HandGrammar& grammar,
     ActionHmm model_of_unit{grammar.actions[a], train_left_right_hmm(data, options), {}};
     if (units[u].after >= 0) model_of_unit.after = grammar.actions[units[u].after];
     model.actions.push_back(std::move(model_of_unit));
-    if (progress) progress(u + 1, total);
+    const bool action_done = u + 1 == total || units[u + 1].action != a;
+    if (progress && action_done) progress(a + 1, n_actions);
   }
   estimate_action_transitions(model, grammar, runs);
   return model;

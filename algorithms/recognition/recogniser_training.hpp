@@ -22,7 +22,8 @@ struct LabelledSequence {
 };
 
 // One hand's composite HMM from normalised features (columns are frames) and their labels.
-// progress(done, total) is called after each action's HMM (may be empty).
+// progress(done, total) is called after each action's HMMs, its variants included (may be
+// empty).
 CompositeHmm train_composite_hmm(const HandGrammar& grammar,
                                  const std::vector<Eigen::MatrixXd>& features,
                                  const std::vector<std::vector<Action>>& labels,

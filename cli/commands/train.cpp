@@ -24,6 +24,9 @@ int run_train(const Arguments& args) {
               default_grammar_file().string())
       .option("variance-floor", "V", "variance floor in normalised feature units", "0.2")
       .option("smoothing", "H", "half-width in frames of the smoothing before each difference", "2")
+      .option("context-min", "N",
+              "variant models per predecessor action seen before at least N segments (0: none)",
+              "10")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
       .option("iterations", "N", "most Baum-Welch iterations per action", "25");
   if (!cli.parse(args)) return 0;
@@ -31,6 +34,7 @@ int run_train(const Arguments& args) {
   options.states = static_cast<int>(cli.get_int("states", 2, 30));
   options.variance_floor = cli.get_double("variance-floor", 1e-3, 10.0);
   options.max_iterations = static_cast<int>(cli.get_int("iterations", 1, 1000));
+  options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
   const recognition::Grammar grammar = formats::read_grammar(cli.get("grammar"));
   const auto dataset = formats::TrajectoryDataset::open(cli.get("DATASET_DIR"));
   std::vector<recognition::LabelledSequence> sequences;

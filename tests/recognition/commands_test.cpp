@@ -9,6 +9,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -86,8 +87,17 @@ TEST_F(RecognitionCommands, EveryCommandHasHelp) {
 
 TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
   const auto m = handgrid::formats::read_model(model());
-  EXPECT_EQ(m.right.actions.size(), 8u);
-  EXPECT_EQ(m.left.actions.size(), 5u);
+  // One general HMM per action of the hand, and by default variants for frequent predecessors:
+  // placing a cube is always preceded by its retraction.
+  const auto count_general = [](const handgrid::recognition::CompositeHmm& hmm) {
+    return std::count_if(hmm.actions.begin(), hmm.actions.end(),
+                         [](const auto& a) { return !a.after; });
+  };
+  EXPECT_EQ(count_general(m.right), 8);
+  EXPECT_EQ(count_general(m.left), 5);
+  EXPECT_TRUE(std::any_of(m.right.actions.begin(), m.right.actions.end(), [](const auto& a) {
+    return a.action == handgrid::Action::assemble && a.after == handgrid::Action::retract_cube;
+  }));
   EXPECT_EQ(m.right.actions.front().hmm.size(), 6);
 }
 

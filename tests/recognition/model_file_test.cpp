@@ -22,7 +22,8 @@ std::filesystem::path write_text(const std::string& name, const std::string& tex
 }
 
 // One state per action, two zone names per hand.
-std::string small_model_text(const std::string& left_transitions) {
+std::string small_model_text(const std::string& left_transitions,
+                             const std::string& left_variants = "") {
   std::string dims = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
   std::string ones = "[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";
   std::string state =
@@ -49,7 +50,7 @@ std::string small_model_text(const std::string& left_transitions) {
          left_transitions +
          "\n"
          "    actions:\n" +
-         actions({"idle", "assemble"}) +
+         actions({"idle", "assemble"}) + left_variants +
          "  right:\n"
          "    initial: {idle: 0.5, reach_cube: 0.5}\n"
          "    transitions: {idle: {reach_cube: 1}, reach_cube: {grasp_cube: 1},\n"
@@ -96,6 +97,47 @@ TEST(ModelFile, WrittenModelReadsBackUnchanged) {
   EXPECT_EQ(out.right.actions.size(), in.right.actions.size());
   EXPECT_DOUBLE_EQ(out.right.actions[3].hmm.states[0].next, 0.25);
   EXPECT_DOUBLE_EQ(out.left.action_transition(1, 0), 1.0);
+}
+
+// The left hand's assemble with a variant entered only after idle (composite_hmm.hpp).
+std::string model_with_variant_text(const std::string& left_transitions) {
+  const std::string dims = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
+  const std::string ones = "[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";
+  return small_model_text(left_transitions,
+                          "      - {action: assemble, after: idle, states: [{stay: 0.5, next: "
+                          "0.5, skip: 0, mean: " +
+                              dims + ", variance: " + ones + "}]}\n");
+}
+
+TEST(ModelFile, VariantAfterAnActionReadsBackAndTakesOverItsEntry) {
+  const auto in = formats::read_model(write_text(
+      "variant.model.yaml", model_with_variant_text("{idle: {assemble after idle: 1}, assemble: "
+                                                    "{idle: 1}, assemble after idle: {idle: 1}}")));
+  ASSERT_EQ(in.left.actions.size(), 3u);
+  EXPECT_EQ(in.left.actions[2].action, Action::assemble);
+  EXPECT_EQ(in.left.actions[2].after, Action::idle);
+  EXPECT_DOUBLE_EQ(in.left.actions[2].hmm.states[0].stay, 0.5);
+  EXPECT_DOUBLE_EQ(in.left.action_transition(0, 2), 1.0);
+  const auto path = std::filesystem::path(::testing::TempDir()) / "variant-round.model.yaml";
+  formats::write_model(path, in);
+  const auto out = formats::read_model(path);
+  ASSERT_EQ(out.left.actions.size(), 3u);
+  EXPECT_EQ(out.left.actions[2].after, Action::idle);
+  EXPECT_DOUBLE_EQ(out.left.action_transition(2, 0), 1.0);
+  EXPECT_DOUBLE_EQ(out.left.action_transition(0, 2), 1.0);
+}
+
+TEST(ModelFile, GeneralModelIsNotEnteredWhereItsVariantIs) {
+  // idle -> assemble must go to "assemble after idle" once that variant exists.
+  try {
+    formats::read_model(
+        write_text("variant-bad.model.yaml",
+                   model_with_variant_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+    FAIL() << "expected a FormatError";
+  } catch (const formats::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("idle -> assemble"), std::string::npos) << e.what();
+    EXPECT_GT(e.line(), 0);
+  }
 }
 
 TEST(GrammarFile, TheShippedGrammarIsThePapers) {
