@@ -26,7 +26,8 @@ LagDecision FixedLagDecoder<Score>::decide(int depth) {
   d.action = trellis_.action_of[d.state];
   Score rival = ScoreTraits<Score>::minus_infinity();
   for (int s = 0; s < trellis_.states(); ++s) {
-    if (trellis_.action_of[origin_[s]] != d.action && delta[s] > rival) rival = delta[s];
+    const int label = trellis_.label[trellis_.action_of[origin_[s]]];
+    if (label != trellis_.label[d.action] && delta[s] > rival) rival = delta[s];
   }
   d.margin_nats =
       rival == ScoreTraits<Score>::minus_infinity()

@@ -15,7 +15,7 @@ namespace handgrid::recognition {
 
 struct LagDecision {
   long long frame = 0;
-  int action = 0;  // index in the composite model's actions
+  int action = 0;  // index in the composite model's actions (a variant's own index)
   int state = 0;   // trellis state on the best path
   // Score of the best path minus that of the best path holding another action at this frame,
   // in nats: a max-product stand-in for the log posterior odds, infinite when nothing else fits.

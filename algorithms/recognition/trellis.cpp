@@ -23,6 +23,7 @@ Trellis<Score> make_trellis(const CompositeHmm& model) {
   for (int a = 0; a < n_actions; ++a) {
     const LeftRightHmm& hmm = model.actions[a].hmm;
     t.first_state.push_back(t.states());
+    t.label.push_back(static_cast<int>(model.actions[a].action));
     for (int i = 0; i < hmm.size(); ++i) {
       const GaussianState& s = hmm.states[i];
       t.action_of.push_back(a);

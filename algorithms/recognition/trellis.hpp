@@ -35,8 +35,11 @@ struct ScoreTraits<std::int32_t> {
 
 template <typename Score>
 struct Trellis {
-  std::vector<int> action_of;                 // per state: index in CompositeHmm::actions
-  std::vector<int> first_state;               // per action
+  std::vector<int> action_of;    // per state: index in CompositeHmm::actions
+  std::vector<int> first_state;  // per action
+  // Per action model, its Action as an integer: variants of one action share it
+  // (composite_hmm.hpp), so a decision's confidence is against the other actions only.
+  std::vector<int> label;
   std::vector<Score> stay, next, skip, exit;  // per state; next/skip only within the action
   std::vector<Score> initial;                 // per action, into its first state
   std::vector<Score> transition;              // actions x actions, row = from

@@ -54,6 +54,30 @@ TEST(ActionTransitions, CountedWithOnePseudoCountPerAllowedPair) {
   EXPECT_DOUBLE_EQ(m.initial[0], 2.0 / 6.0);
 }
 
+TEST(ActionTransitions, AVariantTakesOverTheEntryFromItsPredecessor) {
+  const HandGrammar g = test_models::tower_grammar().left;
+  CompositeHmm m;
+  for (const Action a : g.actions) m.actions.push_back({a, {}, {}});
+  m.actions.push_back({Action::assemble, {}, Action::retract_bolt});  // entry 5
+  EXPECT_TRUE(m.allows(g, 3, 5));
+  EXPECT_FALSE(m.allows(g, 3, 4));  // the variant replaces retract_bolt -> assemble
+  EXPECT_TRUE(m.allows(g, 0, 4));   // idle -> assemble still goes to the general model
+  EXPECT_FALSE(m.allows(g, 0, 5));
+  EXPECT_FALSE(m.may_start(5));
+  estimate_action_transitions(m, g, {{0, 1, 2, 3, 5, 0}});
+  // retract_bolt may go to idle, reach_bolt (a new take) and the variant: one pseudo-count each,
+  // the variant seen once.
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 5), 2.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 0), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 1), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 4), 0.0);
+  // The variant ends like assemble: to idle (seen) or reach_bolt: 2/3 and 1/3.
+  EXPECT_DOUBLE_EQ(m.action_transition(5, 0), 2.0 / 3.0);
+  // Only the five general models start: one pseudo-count each plus the idle start.
+  EXPECT_DOUBLE_EQ(m.initial[0], 2.0 / 6.0);
+  EXPECT_DOUBLE_EQ(m.initial[5], 0.0);
+}
+
 TEST(StepEvents, OnePerRun) {
   using A = Action;
   const auto events = step_events({A::idle, A::idle, A::assemble, A::assemble, A::assemble});
