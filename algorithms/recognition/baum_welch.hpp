@@ -21,7 +21,7 @@ struct HmmTrainingOptions {
   double tolerance_per_frame = 1e-4;
   // Composite training: an action gets a variant model per predecessor action seen before at
   // least this many of its segments (composite_hmm.hpp); 0 trains one model per action.
-  int context_min_segments = 10;
+  int context_min_segments = 0;
 };
 
 struct HmmTrainingReport {

@@ -114,7 +114,7 @@ int run_evaluate(const Arguments& args) {
       .option("smoothing", "H", "half-width in frames of the smoothing before each difference", "2")
       .option("context-min", "N",
               "variant models per predecessor action seen before at least N segments (0: none)",
-              "10")
+              "0")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string())

@@ -26,7 +26,7 @@ int run_train(const Arguments& args) {
       .option("smoothing", "H", "half-width in frames of the smoothing before each difference", "2")
       .option("context-min", "N",
               "variant models per predecessor action seen before at least N segments (0: none)",
-              "10")
+              "0")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
       .option("iterations", "N", "most Baum-Welch iterations per action", "25");
   if (!cli.parse(args)) return 0;

@@ -69,7 +69,7 @@ class RecognitionCommands : public ::testing::Test {
       const fs::path f = scratch() / "model.yaml";
       const ToolRun r =
           run(tool() + " train " + dataset().string() + " --out " + f.string() + " --grammar " +
-              HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml");
+              HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml --context-min 3");
       EXPECT_EQ(r.exit_code, 0) << r.output;
       return f;
     }();
@@ -87,8 +87,8 @@ TEST_F(RecognitionCommands, EveryCommandHasHelp) {
 
 TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
   const auto m = handgrid::formats::read_model(model());
-  // One general HMM per action of the hand, and by default variants for frequent predecessors:
-  // placing a cube is always preceded by its retraction.
+  // One general HMM per action of the hand, and with --context-min variants for frequent
+  // predecessors: placing a cube is always preceded by its retraction.
   const auto count_general = [](const handgrid::recognition::CompositeHmm& hmm) {
     return std::count_if(hmm.actions.begin(), hmm.actions.end(),
                          [](const auto& a) { return !a.after; });

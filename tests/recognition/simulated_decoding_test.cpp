@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace {
 
 using namespace handgrid;
@@ -48,48 +50,66 @@ class SimulatedDecoding : public ::testing::Test {
     }
     model_ = new RecognitionModel(train_recognition_model(
         test_models::tower_grammar(), default_feature_definition(), layout_zones(), train, {}));
+    HmmTrainingOptions with_variants;
+    with_variants.context_min_segments = 2;
+    variant_model_ = new RecognitionModel(
+        train_recognition_model(test_models::tower_grammar(), default_feature_definition(),
+                                layout_zones(), train, with_variants));
     test_ = new std::vector<LabelledSequence>();
     for (const auto& s : sim::subject_trajectories(4, 2, kSeed)) test_->push_back(to_labelled(s));
   }
   static void TearDownTestSuite() {
     delete model_;
+    delete variant_model_;
     delete test_;
   }
 
-  static OnlineWorkflowOutput run_online(const LabelledSequence& s, Arithmetic arithmetic) {
+  static OnlineWorkflowOutput run_online(const LabelledSequence& s, Arithmetic arithmetic,
+                                         const RecognitionModel* model = model_) {
     OnlineDecoderOptions options;
     options.arithmetic = arithmetic;
-    OnlineWorkflowDecoder decoder(*model_, layout_zones(), options);
+    OnlineWorkflowDecoder decoder(*model, layout_zones(), options);
     OnlineWorkflowOutput out;
     for (std::size_t t = 0; t < s.left_m.size(); ++t) decoder.push(s.left_m[t], s.right_m[t], out);
     decoder.finish(out);
     return out;
   }
 
+  static double online_agreement(const RecognitionModel* model) {
+    long long frames = 0, agree = 0;
+    for (const auto& s : *test_) {
+      const auto fixed = run_online(s, Arithmetic::fixed_point, model);
+      const auto reference = run_online(s, Arithmetic::float64, model);
+      for (const HandSide hand : kBothHands) {
+        const auto& a = hand == HandSide::left ? fixed.left : fixed.right;
+        const auto& b = hand == HandSide::left ? reference.left : reference.right;
+        EXPECT_EQ(a.frames.size(), s.left_m.size());
+        EXPECT_EQ(b.frames.size(), s.left_m.size());
+        for (std::size_t t = 0; t < std::min(a.frames.size(), b.frames.size()); ++t) {
+          ++frames;
+          agree += a.frames[t].action == b.frames[t].action;
+        }
+      }
+    }
+    return static_cast<double>(agree) / static_cast<double>(frames);
+  }
+
   static RecognitionModel* model_;
+  static RecognitionModel* variant_model_;
   static std::vector<LabelledSequence>* test_;
 };
 
 RecognitionModel* SimulatedDecoding::model_ = nullptr;
+RecognitionModel* SimulatedDecoding::variant_model_ = nullptr;
 std::vector<LabelledSequence>* SimulatedDecoding::test_ = nullptr;
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnline) {
-  long long frames = 0, agree = 0;
-  for (const auto& s : *test_) {
-    const auto fixed = run_online(s, Arithmetic::fixed_point);
-    const auto reference = run_online(s, Arithmetic::float64);
-    for (const HandSide hand : kBothHands) {
-      const auto& a = hand == HandSide::left ? fixed.left : fixed.right;
-      const auto& b = hand == HandSide::left ? reference.left : reference.right;
-      ASSERT_EQ(a.frames.size(), s.left_m.size());
-      ASSERT_EQ(b.frames.size(), s.left_m.size());
-      for (std::size_t t = 0; t < a.frames.size(); ++t) {
-        ++frames;
-        agree += a.frames[t].action == b.frames[t].action;
-      }
-    }
-  }
-  EXPECT_GE(static_cast<double>(agree) / static_cast<double>(frames), 0.999);
+  EXPECT_GE(online_agreement(model_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithActionVariants) {
+  ASSERT_GT(variant_model_->right.actions.size(), model_->right.actions.size());
+  EXPECT_GE(online_agreement(variant_model_), 0.999);
 }
 
 TEST_F(SimulatedDecoding, FixedPointOfflineAgreesWithFloatOffline) {
