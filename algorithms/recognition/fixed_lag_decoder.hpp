@@ -3,11 +3,11 @@
 // exactly lag frames; with a lag at least the sequence length it equals offline Viterbi.
 #pragma once
 
+#include "algorithms/recognition/ring_queue.hpp"
 #include "algorithms/recognition/trellis.hpp"
 #include "algorithms/recognition/viterbi_step.hpp"
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -15,7 +15,7 @@ namespace handgrid::recognition {
 
 struct LagDecision {
   long long frame = 0;
-  int action = 0;  // index in the composite model's actions
+  int action = 0;  // index in the composite model's actions (a variant's own index)
   int state = 0;   // trellis state on the best path
   // Score of the best path minus that of the best path holding another action at this frame,
   // in nats: a max-product stand-in for the log posterior odds, infinite when nothing else fits.
@@ -40,7 +40,7 @@ class FixedLagDecoder {
   const Trellis<Score>& trellis_;
   int lag_;
   ViterbiStep<Score> step_;
-  std::deque<std::vector<std::int16_t>> backpointers_;  // newest last, at most lag
+  RingQueue<std::vector<std::int16_t>> backpointers_;  // newest last, at most lag
   long long frames_ = 0;
   long long decided_ = 0;
   std::vector<int> origin_;

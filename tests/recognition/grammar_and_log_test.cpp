@@ -41,7 +41,7 @@ TEST(Grammar, LeftHandHasNoCubes) {
 TEST(ActionTransitions, CountedWithOnePseudoCountPerAllowedPair) {
   const HandGrammar g = test_models::tower_grammar().left;
   CompositeHmm m;
-  for (const Action a : g.actions) m.actions.push_back({a, {}});
+  for (const Action a : g.actions) m.actions.push_back({a, {}, {}});
   // Segments idle, reach_bolt, grasp_bolt, retract_bolt, assemble (entries 0 1 2 3 4).
   estimate_action_transitions(m, g, {{0, 1, 2, 3, 4}});
   // idle may go to reach_bolt and assemble (retract_bolt and grasp_bolt are mid-chain): counts
@@ -52,6 +52,30 @@ TEST(ActionTransitions, CountedWithOnePseudoCountPerAllowedPair) {
   EXPECT_DOUBLE_EQ(m.action_transition(1, 2), 1.0);  // reach -> grasp only
   // Initial: one pseudo-count per action plus the idle start: 2/6 for idle.
   EXPECT_DOUBLE_EQ(m.initial[0], 2.0 / 6.0);
+}
+
+TEST(ActionTransitions, AVariantTakesOverTheEntryFromItsPredecessor) {
+  const HandGrammar g = test_models::tower_grammar().left;
+  CompositeHmm m;
+  for (const Action a : g.actions) m.actions.push_back({a, {}, {}});
+  m.actions.push_back({Action::assemble, {}, Action::retract_bolt});  // entry 5
+  EXPECT_TRUE(m.allows(g, 3, 5));
+  EXPECT_FALSE(m.allows(g, 3, 4));  // the variant replaces retract_bolt -> assemble
+  EXPECT_TRUE(m.allows(g, 0, 4));   // idle -> assemble still goes to the general model
+  EXPECT_FALSE(m.allows(g, 0, 5));
+  EXPECT_FALSE(m.may_start(5));
+  estimate_action_transitions(m, g, {{0, 1, 2, 3, 5, 0}});
+  // retract_bolt may go to idle, reach_bolt (a new take) and the variant: one pseudo-count each,
+  // the variant seen once.
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 5), 2.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 0), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 1), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(m.action_transition(3, 4), 0.0);
+  // The variant ends like assemble: to idle (seen) or reach_bolt: 2/3 and 1/3.
+  EXPECT_DOUBLE_EQ(m.action_transition(5, 0), 2.0 / 3.0);
+  // Only the five general models start: one pseudo-count each plus the idle start.
+  EXPECT_DOUBLE_EQ(m.initial[0], 2.0 / 6.0);
+  EXPECT_DOUBLE_EQ(m.initial[5], 0.0);
 }
 
 TEST(StepEvents, OnePerRun) {
