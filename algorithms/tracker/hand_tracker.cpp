@@ -13,11 +13,11 @@
 namespace handgrid::tracker {
 namespace {
 
-HandEstimate estimate_of(const HandTrack& track, const cv::Vec3d& palm_offset_m) {
+HandEstimate estimate_of(const HandTrack& track, const TrackerConfig& config) {
   HandEstimate out;
   if (!track.confirmed()) return out;
   out.valid = true;
-  out.position_m = track.position_m() + palm_offset_m;
+  out.position_m = track.position_m() + config.palm_offset_m;
   out.velocity_m_s = track.velocity_m_s();
   out.confidence = track.confidence();
   return out;
@@ -34,23 +34,23 @@ HandTracker::HandTracker(const RigCalibration& rig, const TrackerConfig& config,
     : rig_(rig),
       config_(config),
       skin_(std::move(skin)),
-      rectangles_(ScreenRectangles::build(rig, config.grid, config.scale_level)),
-      occupancy_(config.min_cameras_seeing),
-      occupancy_q16_(config.min_cameras_seeing),
-      candidates_(config.grid, config.split),
-      refinement_(rig, config.grid, config.scale_level, config.min_cameras_seeing,
-                  config.refinement),
-      left_(config.grid, config.track),
-      right_(config.grid, config.track),
+      rectangles_(ScreenRectangles::build(rig, config_.grid, config_.scale_level)),
+      occupancy_(config_.min_cameras_seeing),
+      occupancy_q16_(config_.min_cameras_seeing),
+      candidates_(config_.grid, config_.split),
+      refinement_(rig, config_.grid, config_.scale_level, config_.min_cameras_seeing,
+                  config_.refinement),
+      left_(config_.grid, config_.track),
+      right_(config_.grid, config_.track),
       scaled_(rig.cameras.size()),
       hsv_(rig.cameras.size()),
       masks_(rig.cameras.size()),
       halvings_(rig.cameras.size(),
-                std::vector<cv::Mat>(static_cast<std::size_t>(std::max(0, config.scale_level)))) {
+                std::vector<cv::Mat>(static_cast<std::size_t>(std::max(0, config_.scale_level)))) {
   if (rig.cameras.empty()) throw std::invalid_argument("hand tracker: the rig has no cameras");
-  if (config.fixed_point) skin_lookup_.emplace(skin_, config.skin_threshold);
-  likelihood_.reserve(static_cast<std::size_t>(config.grid.cell_count()));
-  likelihood_q16_.reserve(static_cast<std::size_t>(config.grid.cell_count()));
+  if (config_.fixed_point) skin_lookup_.emplace(skin_, config_.skin_threshold);
+  likelihood_.reserve(static_cast<std::size_t>(config_.grid.cell_count()));
+  likelihood_q16_.reserve(static_cast<std::size_t>(config_.grid.cell_count()));
 }
 
 void HandTracker::segment(const cv::Mat& image, std::size_t camera) {
@@ -82,10 +82,13 @@ const std::vector<cv::Mat>& HandTracker::mask_integrals() const {
 
 void HandTracker::refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
                          const std::optional<cv::Vec3d>& own_m,
-                         const std::optional<cv::Vec3d>& other_m) {
+                         const std::optional<cv::Vec3d>& other_m,
+                         const std::optional<cv::Vec3d>& shoulder_m,
+                         const std::optional<cv::Vec3d>& other_hand_m) {
   if (!hand.present) return;
   const RefinedHand refined =
-      refinement_.refine(prediction_m.value_or(hand.position_m), mask_integrals(), own_m, other_m);
+      refinement_.refine(prediction_m.value_or(hand.position_m), mask_integrals(), own_m, other_m,
+                         shoulder_m, other_hand_m);
   if (refined.likelihood <= config_.cell_prior) return;
   hand.position_m = refined.position_m;
   hand.peak_likelihood = refined.likelihood;
@@ -105,10 +108,12 @@ void HandTracker::separate_collapsed_hands(const HandObservations& grid_estimate
                          cv::norm(grid_estimates.right.position_m - right.position_m);
   if (redo_left) {
     left = grid_estimates.left;
-    refine(left, seeds.left_m, grid_estimates.left.position_m, grid_estimates.right.position_m);
+    refine(left, seeds.left_m, grid_estimates.left.position_m, grid_estimates.right.position_m,
+           config_.left_shoulder_m, seeds.right_m);
   } else {
     right = grid_estimates.right;
-    refine(right, seeds.right_m, grid_estimates.right.position_m, grid_estimates.left.position_m);
+    refine(right, seeds.right_m, grid_estimates.right.position_m, grid_estimates.left.position_m,
+           config_.right_shoulder_m, seeds.left_m);
   }
 }
 
@@ -152,14 +157,16 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& bgr_images, std::in
   // A track's prediction is a better place to search than the grid estimate: where the hands'
   // views cross, two cameras also see skin at "ghost" points that no hand occupies.
   const HandObservations grid_estimates = observations_;
-  refine(observations_.left, seeds.left_m, std::nullopt, std::nullopt);
-  refine(observations_.right, seeds.right_m, std::nullopt, std::nullopt);
+  refine(observations_.left, seeds.left_m, std::nullopt, std::nullopt, config_.left_shoulder_m,
+         seeds.right_m);
+  refine(observations_.right, seeds.right_m, std::nullopt, std::nullopt, config_.right_shoulder_m,
+         seeds.left_m);
   separate_collapsed_hands(grid_estimates, seeds);
   suppress_duplicate_start(observations_.left, left_, seeds.right_m);
   suppress_duplicate_start(observations_.right, right_, seeds.left_m);
   left_.step(t_us, measured(observations_.left), observations_.left.peak_likelihood);
   right_.step(t_us, measured(observations_.right), observations_.right.peak_likelihood);
-  return {estimate_of(left_, config_.palm_offset_m), estimate_of(right_, config_.palm_offset_m)};
+  return {estimate_of(left_, config_), estimate_of(right_, config_)};
 }
 
 }  // namespace handgrid::tracker

@@ -43,6 +43,11 @@ struct TrackerConfig {
   // Two refined hands closer than this have both settled on one of them (hands are not closer
   // than a palm's width apart).
   double collapsed_hands_m = 0.03;
+  // Where each arm starts (the worker's shoulders, world frame): the hand is the end of the arm's
+  // skin farthest from its shoulder. Defaults: a worker seated at the desk's front edge, centred
+  // on x = 0.85 m, as in the paper's set-up (formats.md's world frame).
+  std::optional<cv::Vec3d> left_shoulder_m = cv::Vec3d{0.66, -0.25, 0.35};
+  std::optional<cv::Vec3d> right_shoulder_m = cv::Vec3d{1.04, -0.25, 0.35};
   // A track starts only from an observation at least this far from the other hand's track.
   double new_track_separation_m = 0.15;
 };
@@ -79,7 +84,9 @@ class HandTracker {
   void segment(const cv::Mat& image, std::size_t camera);
   const std::vector<cv::Mat>& mask_integrals() const;
   void refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
-              const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m);
+              const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m,
+              const std::optional<cv::Vec3d>& shoulder_m,
+              const std::optional<cv::Vec3d>& other_hand_m);
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);

@@ -35,7 +35,16 @@ SubCellRefinement::SubCellRefinement(const RigCalibration& rig, const GridSpec& 
       config_(config),
       search_offsets_m_(lattice(config.search_radius_m, config.search_step_m)),
       fine_offsets_m_(lattice(config.fine_radius_m, config.fine_step_m)),
-      fine_likelihood_(fine_offsets_m_.size()) {}
+      search_likelihood_(search_offsets_m_.size()),
+      fine_likelihood_(fine_offsets_m_.size()) {
+  // A palm centre cannot be below the desk or far outside the volume; without this limit the
+  // search can follow a camera ray through the hand down under the desk top.
+  reachable_ = grid;
+  reachable_.origin_m -= cv::Vec3d::all(config.volume_margin_m);
+  reachable_.size_m += cv::Vec3d::all(2.0 * config.volume_margin_m);
+  reachable_.origin_m[2] = grid.origin_m[2];
+  reachable_.size_m[2] = grid.size_m[2] + config.volume_margin_m;
+}
 
 float SubCellRefinement::likelihood_at(const cv::Vec3d& centre_m,
                                        const std::vector<cv::Mat>& mask_integrals) const {
@@ -54,23 +63,57 @@ float SubCellRefinement::likelihood_at(const cv::Vec3d& centre_m,
 RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
                                       const std::vector<cv::Mat>& mask_integrals,
                                       const std::optional<cv::Vec3d>& own_m,
-                                      const std::optional<cv::Vec3d>& other_m) {
+                                      const std::optional<cv::Vec3d>& other_m,
+                                      const std::optional<cv::Vec3d>& shoulder_m,
+                                      const std::optional<cv::Vec3d>& other_hand_m) {
   auto eligible = [&](const cv::Vec3d& p) {
+    if (!reachable_.contains(p)) return false;
     return !own_m || !other_m ||
            cv::norm(p - *own_m, cv::NORM_L2SQR) <= cv::norm(p - *other_m, cv::NORM_L2SQR);
   };
-  cv::Vec3d centre_m = start_m;
+  // Where the hands touch, one arm's skin goes on into the other hand.
+  auto nearer_other_hand = [&](const cv::Vec3d& p) {
+    return other_hand_m && cv::norm(p - *other_hand_m) < cv::norm(p - start_m);
+  };
+  auto from_shoulder_m = [&](const cv::Vec3d& p) {
+    return shoulder_m ? cv::norm(p - *shoulder_m) : 0.0;
+  };
   float best = 0.f;
-  for (const cv::Vec3d& offset : search_offsets_m_) {
-    if (!eligible(start_m + offset)) continue;
-    const float l = likelihood_at(start_m + offset, mask_integrals);
-    if (l > best) {
-      best = l;
-      centre_m = start_m + offset;
+  for (std::size_t n = 0; n < search_offsets_m_.size(); ++n) {
+    const cv::Vec3d p = start_m + search_offsets_m_[n];
+    search_likelihood_[n] = eligible(p) ? likelihood_at(p, mask_integrals) : 0.f;
+    best = std::max(best, search_likelihood_[n]);
+  }
+  // A bare forearm is a ridge of points that fit the cube as well as the hand, or better when the
+  // hand holds something, and the best fit drifts along it towards the elbow. The hand is the end
+  // of the ridge away from the shoulder: only points within distal_window_m of the most distal
+  // good fit are eligible.
+  double distal_m = 0.0;
+  if (shoulder_m) {
+    const float good = static_cast<float>(config_.distal_fraction) * best;
+    for (std::size_t n = 0; n < search_offsets_m_.size(); ++n) {
+      const cv::Vec3d p = start_m + search_offsets_m_[n];
+      if (search_likelihood_[n] <= 0.f || search_likelihood_[n] < good || nearer_other_hand(p)) {
+        continue;
+      }
+      distal_m = std::max(distal_m, from_shoulder_m(p));
     }
   }
+  cv::Vec3d centre_m = start_m;
+  float chosen = 0.f;
+  for (std::size_t n = 0; n < search_offsets_m_.size(); ++n) {
+    const float l = search_likelihood_[n];
+    if (l <= chosen) continue;
+    const cv::Vec3d p = start_m + search_offsets_m_[n];
+    if (shoulder_m &&
+        (from_shoulder_m(p) < distal_m - config_.distal_window_m || nearer_other_hand(p))) {
+      continue;
+    }
+    chosen = l;
+    centre_m = p;
+  }
+  if (chosen <= 0.f) return {start_m, 0.f};
   RefinedHand out{start_m, 0.f};
-  if (best <= 0.f) return out;
   for (std::size_t n = 0; n < fine_offsets_m_.size(); ++n) {
     const cv::Vec3d p = centre_m + fine_offsets_m_[n];
     fine_likelihood_[n] = eligible(p) ? likelihood_at(p, mask_integrals) : 0.f;

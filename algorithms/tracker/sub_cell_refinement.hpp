@@ -22,6 +22,14 @@ struct SubCellRefinementConfig {
   // The estimate is the likelihood-weighted mean of the fine lattice points within this fraction
   // of the best one: the plateau where the cube model fits the hand.
   double plateau_fraction = 0.9;
+  // With the shoulder known, the most distal coarse point (farthest from the shoulder) within
+  // distal_fraction of the best fit marks the end of the arm's skin, and only points less than
+  // distal_window_m nearer the shoulder than it are eligible.
+  double distal_fraction = 0.75;
+  double distal_window_m = 0.06;
+  // Points are searched inside the volume of interest grown by this margin, never below its
+  // floor (the desk top).
+  double volume_margin_m = 0.03;
 };
 
 struct RefinedHand {
@@ -44,7 +52,9 @@ class SubCellRefinement {
   // one that fits the cube better.
   RefinedHand refine(const cv::Vec3d& start_m, const std::vector<cv::Mat>& mask_integrals,
                      const std::optional<cv::Vec3d>& own_m = std::nullopt,
-                     const std::optional<cv::Vec3d>& other_m = std::nullopt);
+                     const std::optional<cv::Vec3d>& other_m = std::nullopt,
+                     const std::optional<cv::Vec3d>& shoulder_m = std::nullopt,
+                     const std::optional<cv::Vec3d>& other_hand_m = std::nullopt);
 
  private:
   std::vector<CameraCalibration> cameras_;
@@ -55,7 +65,9 @@ class SubCellRefinement {
   SubCellRefinementConfig config_;
   std::vector<cv::Vec3d> search_offsets_m_;  // lattice points relative to the lattice centre
   std::vector<cv::Vec3d> fine_offsets_m_;
-  std::vector<float> fine_likelihood_;  // per fine lattice point, reused across calls
+  GridSpec reachable_;
+  std::vector<float> search_likelihood_;  // per coarse lattice point, reused across calls
+  std::vector<float> fine_likelihood_;    // per fine lattice point, reused across calls
 };
 
 }  // namespace handgrid::tracker
