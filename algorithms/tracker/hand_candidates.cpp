@@ -11,6 +11,12 @@ namespace {
 
 double distance_m(const cv::Vec3d& a, const cv::Vec3d& b) { return cv::norm(a - b); }
 
+// Likelihood in steps of 1/256, rounded: far coarser than the 2.5 / 65536 by which the integer
+// path's cell likelihoods may differ from the float reference's.
+int likelihood_level(float likelihood) {
+  return static_cast<int>(std::lround(static_cast<double>(likelihood) * 256.0));
+}
+
 }  // namespace
 
 HandCandidates::HandCandidates(const GridSpec& grid, const HandSplitConfig& config)
@@ -30,12 +36,12 @@ void HandCandidates::initial_centres(const HandSeeds& seeds, cv::Vec3d centres[2
   if (seeds.left_m || seeds.right_m) {
     // The untracked hand starts at the strong candidate farthest from the tracked one.
     const cv::Vec3d tracked = seeds.left_m ? *seeds.left_m : *seeds.right_m;
-    double max_weight = 0.0;
-    for (const Candidate& c : candidates_) max_weight = std::max(max_weight, c.weight);
+    int max_level = 0;
+    for (const Candidate& c : candidates_) max_level = std::max(max_level, c.level);
     cv::Vec3d farthest = tracked;
     double farthest_m = -1.0;
     for (const Candidate& c : candidates_) {
-      if (c.weight < 0.5 * max_weight) continue;
+      if (2 * c.level < max_level) continue;
       const double d = distance_m(c.position_m, tracked);
       if (d > farthest_m) {
         farthest_m = d;
@@ -92,15 +98,17 @@ void HandCandidates::run_two_means(cv::Vec3d centres[2], double masses[2]) {
 
 HandObservation HandCandidates::observe_cluster(int cluster) const {
   auto member = [&](const Candidate& c) { return cluster < 0 || c.cluster == cluster; };
-  double max_weight = 0.0;
+  int max_level = 0;
   for (const Candidate& c : candidates_) {
-    if (member(c)) max_weight = std::max(max_weight, c.weight);
+    if (member(c)) max_level = std::max(max_level, c.level);
   }
+  // Decided on quantised levels, ties by cell order: the float and integer likelihoods differ in
+  // the last bits, and must not pick different peaks.
   const Candidate* peak = nullptr;
   for (const Candidate& c : candidates_) {
-    if (!member(c) || c.weight < config_.distal_peak_fraction * max_weight) continue;
+    if (!member(c) || c.level < config_.distal_peak_fraction * max_level) continue;
     if (peak == nullptr || c.position_m[1] > peak->position_m[1] ||
-        (c.position_m[1] == peak->position_m[1] && c.weight > peak->weight)) {
+        (c.position_m[1] == peak->position_m[1] && c.level > peak->level)) {
       peak = &c;
     }
   }
@@ -131,9 +139,11 @@ HandObservations HandCandidates::split(const std::vector<float>& likelihood, flo
   }
   candidates_.clear();
   double total_mass = 0.0;
+  const int prior_level = likelihood_level(cell_prior);
   for (std::size_t cell = 0; cell < likelihood.size(); ++cell) {
-    if (likelihood[cell] <= cell_prior) continue;
-    candidates_.push_back({cell_centres_m_[cell], likelihood[cell], -1});
+    const int level = likelihood_level(likelihood[cell]);
+    if (level <= prior_level) continue;
+    candidates_.push_back({cell_centres_m_[cell], likelihood[cell], level, -1});
     total_mass += likelihood[cell];
   }
   HandObservations out;

@@ -67,6 +67,7 @@ class HandCandidates {
   struct Candidate {
     cv::Vec3d position_m;
     double weight;
+    int level;  // likelihood quantised for comparisons
     int cluster;
   };
 

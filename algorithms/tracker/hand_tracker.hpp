@@ -25,10 +25,10 @@ struct TrackerConfig {
   GridSpec grid;
   int scale_level = 1;  // 640x480 frames are evaluated at 320x240
   // The integer path (colour lookup table, integer scale space and integral images, Q16 cell
-  // likelihoods) instead of the float reference (HSV conversion, histogram, float products).
-  // Off by default: per cell the two agree within 2.5 / 65536, but the candidate stage turns
-  // such differences into different peaks on some recordings (docs/accuracy.md).
-  bool fixed_point = false;
+  // likelihoods) instead of the float reference (HSV conversion, histogram, float products). Per
+  // cell the two agree within 2.5 / 65536, the candidate stage decides on coarser quantised
+  // levels, and over the tuning recordings the two are equally accurate (docs/accuracy.md).
+  bool fixed_point = true;
   float skin_threshold = 0.4f;  // skin probability at which a pixel counts as skin
   float cell_prior = 0.05f;     // cells at or below this likelihood are no hand candidates
   // Cells seen by fewer cameras get no likelihood; see OccupancyLikelihood.

@@ -63,8 +63,8 @@ int run_evaluate_tracking(const Arguments& args) {
                   "standard deviation of the error, the 3D RMSE, and left/right swaps.");
   cli.option("config", "FILE", "handgridd configuration whose tracker keys to use")
       .option("track", "FILE", "an existing track.csv of the (single) recording instead")
-      .flag("fixed-point", "run the integer path of the tracker instead of the float reference")
       .flag("json", "print one JSON line with the totals instead of the table");
+  add_pipeline_flags(cli);
   Arguments dirs, options;
   split_arguments(args, dirs, options);
   if (!cli.parse(options)) return 0;
@@ -74,7 +74,7 @@ int run_evaluate_tracking(const Arguments& args) {
   }
   tracker::TrackerConfig config =
       tracker_config_for(cli.has("config") ? cli.get("config") : std::string());
-  if (cli.get_flag("fixed-point")) config.fixed_point = true;
+  apply_pipeline_flags(cli, config);
   const bool json = cli.get_flag("json");
 
   tracker::TrackingAccuracyAccumulator total(config.grid);

@@ -14,6 +14,21 @@ tracker::TrackerConfig tracker_config_for(const std::string& config_file) {
   return daemon::tracker_config_from(daemon::load_config(config_file));
 }
 
+CommandLine& add_pipeline_flags(CommandLine& cli) {
+  return cli.flag("fixed-point", "run the integer path of the tracker (the default)")
+      .flag("float-reference", "run the float reference of the tracker instead");
+}
+
+void apply_pipeline_flags(const CommandLine& cli, tracker::TrackerConfig& config) {
+  const bool fixed = cli.get_flag("fixed-point");
+  const bool reference = cli.get_flag("float-reference");
+  if (fixed && reference) {
+    throw UsageError("give at most one of --fixed-point and --float-reference");
+  }
+  if (fixed) config.fixed_point = true;
+  if (reference) config.fixed_point = false;
+}
+
 std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& recording,
                                                const tracker::TrackerConfig& config,
                                                const std::string& task,

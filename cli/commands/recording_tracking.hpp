@@ -3,6 +3,7 @@
 
 #include "algorithms/tracker/hand_tracker.hpp"
 #include "algorithms/tracker/tracking_accuracy.hpp"
+#include "base/command_line.hpp"
 #include "formats/recording.hpp"
 #include "formats/track_file.hpp"
 
@@ -14,6 +15,11 @@ namespace handgrid::cli {
 
 // The tracker settings of a handgridd configuration file; the built-in defaults when empty.
 tracker::TrackerConfig tracker_config_for(const std::string& config_file);
+
+// --fixed-point and --float-reference: which pipeline runs, over the configuration's choice.
+CommandLine& add_pipeline_flags(CommandLine& cli);
+// Throws UsageError when both are given.
+void apply_pipeline_flags(const CommandLine& cli, tracker::TrackerConfig& config);
 
 // Called after every frame pair with its index, the images, the tracker (for its masks and grid)
 // and what it reported.

@@ -23,11 +23,13 @@ int run_track(const Arguments& args) {
       .option("out", "FILE", "track.csv to write", std::nullopt, true)
       .option("config", "FILE", "handgridd configuration whose tracker keys to use")
       .option("annotate", "OUTDIR", "folder to write annotated frame pairs into (created)");
+  add_pipeline_flags(cli);
   if (!cli.parse(args)) return 0;
 
   const formats::RecordingReader recording = formats::RecordingReader::open(cli.get("DIR"));
-  const tracker::TrackerConfig config =
+  tracker::TrackerConfig config =
       tracker_config_for(cli.has("config") ? cli.get("config") : std::string());
+  apply_pipeline_flags(cli, config);
   TrackedFrameSink sink;
   if (cli.has("annotate")) {
     const std::filesystem::path out_dir = cli.get("annotate");

@@ -12,6 +12,7 @@ handgrid_add_test(handgrid_tracker_tests
     tracker_skin_colours_test.cpp
     tracker_hand_identity_test.cpp
     tracker_forearm_test.cpp
+    tracker_candidate_ties_test.cpp
     tracker_fixed_point_test.cpp
   LIBS handgrid_tracker opencv_imgcodecs
 )
