@@ -27,10 +27,10 @@ struct TrackerConfig {
   GridSpec grid;
   int scale_level = 1;  // 640x480 frames are evaluated at 320x240
   // The integer path (colour lookup table, integer scale space and integral images, Q16 cell
-  // likelihoods) instead of the float reference (HSV conversion, histogram, float products).
-  // Off by default: per cell the two agree within 2.5 / 65536, but the candidate stage turns
-  // such differences into different peaks on some recordings (docs/accuracy.md).
-  bool fixed_point = false;
+  // likelihoods) instead of the float reference (HSV conversion, histogram, float products). Per
+  // cell the two agree within 2.5 / 65536, the candidate stage decides on coarser quantised
+  // levels, and over the tuning recordings the two are equally accurate (docs/accuracy.md).
+  bool fixed_point = true;
   float skin_threshold = 0.4f;  // skin probability at which a pixel counts as skin
   float cell_prior = 0.05f;     // cells at or below this likelihood are no hand candidates
   // Cells seen by fewer cameras get no likelihood; see OccupancyLikelihood.
@@ -45,6 +45,11 @@ struct TrackerConfig {
   // Two refined hands closer than this have both settled on one of them (hands are not closer
   // than a palm's width apart).
   double collapsed_hands_m = 0.03;
+  // Where each arm starts (the worker's shoulders, world frame): the hand is the end of the arm's
+  // skin farthest from its shoulder. Defaults: a worker seated at the desk's front edge, centred
+  // on x = 0.85 m, as in the paper's set-up (formats.md's world frame).
+  std::optional<cv::Vec3d> left_shoulder_m = cv::Vec3d{0.66, -0.25, 0.35};
+  std::optional<cv::Vec3d> right_shoulder_m = cv::Vec3d{1.04, -0.25, 0.35};
   // A track starts only from an observation at least this far from the other hand's track.
   double new_track_separation_m = 0.15;
 };
@@ -83,7 +88,9 @@ class HandTracker {
   void segment(const cv::Mat& image, ImageFormat format, std::size_t camera);
   const std::vector<cv::Mat>& mask_integrals() const;
   void refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
-              const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m);
+              const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m,
+              const std::optional<cv::Vec3d>& shoulder_m,
+              const std::optional<cv::Vec3d>& other_hand_m);
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);
