@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -98,7 +99,10 @@ TEST(DebPackage, InstallsIntoAThrowAwayRootAndCreatesTheServiceUser) {
   std::ofstream(root / "etc/gshadow") << "root:*::\nvideo:*::\ndialout:*::\n";
   const std::string before_host_passwd = read_file("/etc/passwd");
 
-  const CommandRun install = run("dpkg --root='" + root.string() +
+  // A non-root tester (a CI user) installs as root of its own user namespace, which may write
+  // the files it owns, as the real install's root may write /etc.
+  const std::string as_root = ::geteuid() == 0 ? "" : "unshare --map-root-user ";
+  const CommandRun install = run(as_root + "dpkg --root='" + root.string() +
                                  "' --force-script-chrootless --force-depends --force-not-root "
                                  "--log=/dev/null --install '" +
                                  package().string() + "'");
