@@ -14,6 +14,7 @@ endif()
 #   config   /etc/handgrid             or P/etc/handgrid
 #   systemd  /lib/systemd/system       or P/lib/systemd/system
 #   udev     /lib/udev/rules.d         or P/lib/udev/rules.d
+#   networkd /lib/systemd/network      or P/lib/systemd/network
 function(handgrid_install_system_files kind)
   if(kind STREQUAL "config")
     set(system_dir "/etc/handgrid")
@@ -24,6 +25,9 @@ function(handgrid_install_system_files kind)
   elseif(kind STREQUAL "udev")
     set(system_dir "/lib/udev/rules.d")
     set(prefix_dir "lib/udev/rules.d")
+  elseif(kind STREQUAL "networkd")
+    set(system_dir "/lib/systemd/network")
+    set(prefix_dir "lib/systemd/network")
   else()
     message(FATAL_ERROR "handgrid_install_system_files: unknown kind '${kind}'")
   endif()

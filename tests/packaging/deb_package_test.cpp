@@ -62,7 +62,9 @@ TEST(DebPackage, ShipsProgramsConfigurationUnitAndData) {
   ASSERT_EQ(contents.exit_code, 0) << contents.output;
   for (const char* path :
        {"./usr/bin/handgridd", "./usr/bin/handgrid", "./etc/handgrid/handgrid.yaml",
-        "./lib/systemd/system/handgridd.service", "./usr/share/handgrid/board/raspberry-pi-4.yaml",
+        "./lib/systemd/system/handgridd.service", "./lib/udev/rules.d/60-handgrid.rules",
+        "./lib/systemd/network/80-handgrid-can.network",
+        "./usr/share/handgrid/board/raspberry-pi-4.yaml",
         "./usr/share/handgrid/tower-task.model.yaml",
         "./usr/share/handgrid/tower-task.grammar.yaml",
         "./usr/share/handgrid/recordings/sim-default/recording.yaml",

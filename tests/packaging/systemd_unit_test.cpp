@@ -75,4 +75,42 @@ TEST(SystemdUnit, RunsUnprivilegedInASandboxThatAdmitsItsDevices) {
   }
 }
 
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The board file's camera port (`cam0: ID_PATH`), as udev names it.
+std::string board_camera_port(const std::string& board, const std::string& camera) {
+  const std::string text = read_text(fs::path(HANDGRID_SOURCE_DIR) / "board" / board);
+  const std::string key = "  " + camera + ": ";
+  const auto at = text.find(key);
+  if (at == std::string::npos) return "";
+  const auto start = at + key.size();
+  return text.substr(start, text.find_first_of(" \n", start) - start);
+}
+
+TEST(UdevRules, NameEachCameraByTheBoardFilesPort) {
+  const std::string rules = read_text(fs::path(HANDGRID_SOURCE_DIR) / "systemd/60-handgrid.rules");
+  for (const char* camera : {"cam0", "cam1"}) {
+    const std::string port = board_camera_port("raspberry-pi-4.yaml", camera);
+    ASSERT_FALSE(port.empty()) << camera;
+    const std::string rule = "SUBSYSTEM==\"video4linux\", ATTR{index}==\"0\", ENV{ID_PATH}==\"" +
+                             port + "\", SYMLINK+=\"handgrid-" + camera + "\"";
+    EXPECT_NE(rules.find(rule), std::string::npos) << rule;
+  }
+  EXPECT_NE(rules.find("SUBSYSTEM==\"gpio\", KERNEL==\"gpiochip*\", GROUP=\"handgrid\""),
+            std::string::npos);
+}
+
+TEST(NetworkdCan, SetsTheBitRateAndBusOffRestart) {
+  const std::string network =
+      read_text(fs::path(HANDGRID_SOURCE_DIR) / "systemd/80-handgrid-can.network");
+  EXPECT_TRUE(has_line(network, "Name=can0"));
+  EXPECT_TRUE(has_line(network, "BitRate=500K"));
+  EXPECT_TRUE(has_line(network, "RestartSec=100ms"));
+}
+
 }  // namespace
