@@ -91,8 +91,42 @@ void OutputsRunner::stop() {
 }
 
 OutputsRunner::Report OutputsRunner::report() const {
-  std::lock_guard lock(report_mutex_);
-  return report_;
+  Report report;
+  {
+    std::lock_guard lock(report_mutex_);
+    report = report_;
+  }
+  report.outputs = outputs_text();
+  return report;
+}
+
+// Formatted when the console asks, not on every tick: the outputs' counters are their own
+// threads' atomics and locked copies, safe to read from here.
+std::string OutputsRunner::outputs_text() const {
+  std::string outputs;
+  if (modbus_) {
+    const auto c = modbus_->counters();
+    outputs += "modbus: " + std::to_string(c.requests) + " requests, " +
+               std::to_string(c.exceptions) + " exceptions, " + std::to_string(c.clients_accepted) +
+               " clients accepted, " + std::to_string(c.malformed_frames) + " malformed frames" +
+               (c.rtu_port_failed ? ", RTU port failed" : "") + "\n";
+  } else {
+    outputs += modbus_failed_ ? "modbus: failed to open (see the log)\n" : "modbus: off\n";
+  }
+  if (can_) {
+    const auto c = can_->status();
+    outputs += "can: " + c.interface + (c.fault() ? " FAULT" : " up") + ", " +
+               std::to_string(c.commands_received) + " commands received" +
+               (c.last_error.empty() ? "" : "; " + c.last_error) + "\n";
+  } else {
+    outputs += "can: off\n";
+  }
+  if (lights_) {
+    outputs += "lights: on, " + std::to_string(lights_->write_failures()) + " refused writes\n";
+  } else {
+    outputs += lights_failed_ ? "lights: failed to open (see the log)\n" : "lights: off\n";
+  }
+  return outputs;
 }
 
 void OutputsRunner::offer(const PipelineSnapshot& snapshot) {
@@ -145,33 +179,9 @@ void OutputsRunner::step(std::int64_t now) {
   if (can_) can_->publish(state);
   if (lights_) lights_->publish(state);
 
-  std::string outputs;
-  if (modbus_) {
-    const auto c = modbus_->counters();
-    outputs += "modbus: " + std::to_string(c.requests) + " requests, " +
-               std::to_string(c.exceptions) + " exceptions, " + std::to_string(c.clients_accepted) +
-               " clients accepted, " + std::to_string(c.malformed_frames) + " malformed frames" +
-               (c.rtu_port_failed ? ", RTU port failed" : "") + "\n";
-  } else {
-    outputs += modbus_failed_ ? "modbus: failed to open (see the log)\n" : "modbus: off\n";
-  }
-  if (can_) {
-    const auto c = can_->status();
-    outputs += "can: " + c.interface + (c.fault() ? " FAULT" : " up") + ", " +
-               std::to_string(c.commands_received) + " commands received" +
-               (c.last_error.empty() ? "" : "; " + c.last_error) + "\n";
-  } else {
-    outputs += "can: off\n";
-  }
-  if (lights_) {
-    outputs += "lights: on, " + std::to_string(lights_->write_failures()) + " refused writes\n";
-  } else {
-    outputs += lights_failed_ ? "lights: failed to open (see the log)\n" : "lights: off\n";
-  }
   std::lock_guard lock(report_mutex_);
   report_.state = state;
   report_.snapshot = snapshot;
-  report_.outputs = std::move(outputs);
 }
 
 void OutputsRunner::apply(const drivers::ControllerCommand& command,

@@ -45,7 +45,7 @@ class OutputsRunner {
   struct Report {
     drivers::ApplianceState state;
     PipelineSnapshot snapshot;
-    std::string outputs;  // one line per output
+    std::string outputs;  // one line per output, formatted by report()
   };
   Report report() const;
 
@@ -53,6 +53,7 @@ class OutputsRunner {
   void run();
   void step(std::int64_t now_us);
   void apply(const drivers::ControllerCommand& command, const PipelineSnapshot& snapshot);
+  std::string outputs_text() const;
 
   const DaemonConfig config_;
   CommandQueue commands_;
