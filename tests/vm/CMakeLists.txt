@@ -49,6 +49,13 @@ target_compile_definitions(handgrid_vm_camera_tests PRIVATE
   HANDGRID_TOOL="$<TARGET_FILE:handgrid>")
 add_dependencies(handgrid_vm_camera_tests handgrid)
 
+# handgridd itself on the embedded replay with CAN on vcan0 and the lights on gpio-sim.
+handgrid_add_vm_test(handgrid_vm_daemon_outputs_tests
+  SOURCES daemon_outputs_test.cpp sim_pin_recording.cpp gpio_sim_pin.cpp)
+target_compile_definitions(handgrid_vm_daemon_outputs_tests PRIVATE
+  HANDGRID_DAEMON="$<TARGET_FILE:handgridd>")
+add_dependencies(handgrid_vm_daemon_outputs_tests handgridd)
+
 add_test(NAME vm.image
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-image.sh --cache ${vm_cache})
 set_tests_properties(vm.image PROPERTIES
