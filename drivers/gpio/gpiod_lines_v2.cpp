@@ -69,22 +69,23 @@ std::vector<std::string> chip_paths() {
 }
 
 // The chip `wanted` names: a path, a chip name, a label or a number (as libgpiod 1's lookup
-// takes them); empty is gpiochip0.
+// takes them); empty is gpiochip0. A chip that is not there is reported as libgpiod 1 reports
+// it, named as the board file gives it and with ENOENT, so both back ends say the same.
 OpenChip open_chip(const std::string& wanted) {
-  if (wanted.empty()) return open_chip("gpiochip0");
-  if (std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-    return open_chip("gpiochip" + wanted);
-  }
   if (wanted.find('/') != std::string::npos) {
     OpenChip open = open_path(wanted);
     if (!open.chip) throw GpioError(gpiod_messages::no_chip(wanted, errno ? errno : ENODEV));
     return open;
   }
+  const bool is_number = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), [](char c) {
+    return c >= '0' && c <= '9';
+  });
+  const std::string name = wanted.empty() ? "gpiochip0" : is_number ? "gpiochip" + wanted : wanted;
   for (const auto& path : chip_paths()) {
     OpenChip open = open_path(path);
-    if (open.chip && (open.name == wanted || open.label == wanted)) return open;
+    if (open.chip && (open.name == name || (!is_number && open.label == wanted))) return open;
   }
-  throw GpioError(gpiod_messages::no_chip(wanted, ENODEV));
+  throw GpioError(gpiod_messages::no_chip(wanted.empty() ? name : wanted, ENOENT));
 }
 
 // The open chip and the offset of the line the spec names.

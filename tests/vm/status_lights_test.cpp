@@ -11,7 +11,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -253,6 +255,24 @@ TEST_F(StatusLightsVm, RefusalsNameTheLinesUserOrTheMissingChip) {
     const std::string text = e.what();
     EXPECT_NE(text.find("'no-such-chip'"), std::string::npos) << text;
     EXPECT_NE(text.find("gpiodetect"), std::string::npos) << text;
+  }
+}
+
+// A chip that is not there is named as the board file gives it, by number, label or path, with
+// the same words from both libgpiod back ends: the libraries differ, the messages must not.
+TEST_F(StatusLightsVm, MissingChipsAreNamedAsConfigured) {
+  for (const std::string chip : {"99", "no-such-chip", "/dev/gpiochip99"}) {
+    StatusLightsConfig config = sim_stack();
+    config.amber.chip = chip;
+    try {
+      const StatusLights lights(*lines_, config);
+      FAIL() << "the missing chip '" << chip << "' went unnoticed";
+    } catch (const GpioError& e) {
+      const std::string text = e.what();
+      EXPECT_NE(text.find("status light amber"), std::string::npos) << text;
+      EXPECT_NE(text.find("'" + chip + "' (" + std::strerror(ENOENT) + ")"), std::string::npos)
+          << text;
+    }
   }
 }
 
