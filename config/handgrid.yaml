@@ -2,6 +2,12 @@
 # validates a file without touching hardware, and `handgridd --config-reference` (docs/config.md)
 # lists every key with its type, default and range. Empty values keep the default.
 
+# The board this runs on: board/NAME.yaml (installed in share/handgrid/board) gives the lights'
+# chip and lines, the console UART, the CAN interface and the RS-485 port; every key set below
+# overrides the board's value. raspberry-pi-4, raspberry-pi-5, generic-aarch64, x86-dev-host;
+# empty for none (this development file sets everything itself).
+board: ""
+
 cameras:
   # Camera back end. `replay` plays a recording (handgrid-recording/1) as if it were live;
   # `v4l2` captures the two USB cameras below (docs/cameras.md).
@@ -16,6 +22,9 @@ cameras:
     loop: true
     # `recorded` paces frames at their capture times; `max` runs as fast as the tracker can.
     speed: recorded
+    # Diagnostic: stop delivering after this many frames per camera, as a hung camera driver
+    # would, to see the stall fault, the lights and the systemd watchdog act. 0 = never.
+    hold_after_frames: 0
   # The two USB cameras (backend: v4l2), cam0 and cam1 in the calibration's order. `handgrid
   # cams` lists what each camera offers.
   v4l2:
@@ -87,6 +96,15 @@ zones:
 log:
   # Live hand-position lines per second on standard output (the journal under systemd); 0 = off.
   hand_positions_hz: 10
+  # Least severe messages logged: error, warning, info or debug (console: `log level`).
+  level: info
+
+# The health state machine (state, reason and fault bits on the lights, Modbus, CAN, console).
+health:
+  # No frame pair tracked for this long, in milliseconds, is a fault (tracking stalled).
+  stall_timeout_ms: 1000
+  # Seconds after start the cameras have to deliver before that is a fault; booting until then.
+  boot_grace_s: 10
 
 # The robot controller's link over Modbus (docs/modbus.md has the register map and wiring).
 outputs:

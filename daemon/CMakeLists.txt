@@ -1,11 +1,13 @@
 # handgridd: configuration, threads and wiring. Thin: the work is in algorithms/ and drivers/.
 add_library(handgrid_daemon
   config/config_schema.cpp
+  config/live_config.cpp
   console/command_interpreter.cpp
   console/console_session.cpp
   console/daemon_console.cpp
   console/line_editor.cpp
   daemon_setup.cpp
+  log/daemon_log.cpp
   health/health_monitor.cpp
   outputs/appliance_state_builder.cpp
   outputs/outputs_runner.cpp

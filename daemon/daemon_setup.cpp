@@ -2,6 +2,7 @@
 #include "daemon/daemon_setup.hpp"
 
 #include "base/install_paths.hpp"
+#include "daemon/diagnostics/holding_camera.hpp"
 #include "drivers/camera/replay/replay_camera.hpp"
 #include "drivers/camera/v4l2/v4l2_camera.hpp"
 #include "formats/calibration_file.hpp"
@@ -16,14 +17,7 @@ DaemonConfig resolve_config(const std::string& explicit_file) {
   if (!explicit_file.empty()) return load_config(explicit_file);
   const auto installed = config_dir() / "handgrid.yaml";
   if (std::filesystem::exists(installed)) return load_config(installed);
-  // The embedded default is the development setup: the simulated replay, and Modbus TCP on this
-  // machine only, on an unprivileged port (docs/modbus.md).
-  DaemonConfig embedded;
-  embedded.modbus.tcp.enabled = true;
-  embedded.modbus.tcp.address = "127.0.0.1";
-  embedded.modbus.tcp.port = 1502;
-  embedded.modbus.tcp.write_allowlist = {"127.0.0.1"};
-  return embedded;
+  return parse_config(embedded_default_yaml(), {});
 }
 
 tracker::TrackerConfig tracker_config_from(const DaemonConfig& config) {
@@ -120,14 +114,23 @@ CameraSetup replay_setup(const DaemonConfig& config) {
   auto clock = std::make_shared<const drivers::ReplayClock>();
   std::vector<std::unique_ptr<drivers::Camera>> cameras;
   for (std::size_t i = 0; i < recording->info().cameras.size(); ++i) {
-    cameras.push_back(std::make_unique<drivers::ReplayCamera>(
+    std::unique_ptr<drivers::Camera> camera = std::make_unique<drivers::ReplayCamera>(
         recording, i, drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed},
-        clock));
+        clock);
+    if (config.replay_hold_after_frames > 0) {
+      camera = std::make_unique<HoldingCamera>(std::move(camera), config.replay_hold_after_frames);
+    }
+    cameras.push_back(std::move(camera));
   }
   std::ostringstream description;
   description << "replay of " << recording_dir.string() << " (" << recording->frames().size()
               << " frame pairs at " << recording->info().fps << " fps"
-              << (config.replay_loop ? ", looping" : "") << ")";
+              << (config.replay_loop ? ", looping" : "")
+              << (config.replay_hold_after_frames > 0
+                      ? ", holding after " + std::to_string(config.replay_hold_after_frames) +
+                            " frames (cameras.replay.hold_after_frames)"
+                      : std::string())
+              << ")";
   return {std::move(cameras), recording->calibration(), description.str()};
 }
 

@@ -2,13 +2,17 @@
 // the embedded simulated recording by default), tracks both hands and reports them.
 #include "base/command_line.hpp"
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/config/live_config.hpp"
 #include "daemon/console/daemon_console.hpp"
 #include "daemon/daemon_setup.hpp"
+#include "daemon/health/health_monitor.hpp"
+#include "daemon/log/daemon_log.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
 #include "daemon/pipeline/tracking_pipeline.hpp"
 #include "daemon/systemd/service_notifier.hpp"
 #include "formats/format_error.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -85,44 +89,62 @@ int run(const std::vector<std::string>& args) {
     return 0;
   }
 
-  // Block the stop signals in every thread; the main thread takes them with sigtimedwait, so a
-  // stop is handled outside any signal handler.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  // Block the stop and reload signals in every thread; the main thread takes them with
+  // sigtimedwait, so they are handled outside any signal handler.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  handgrid::daemon::PipelineOptions options;
+  namespace d = handgrid::daemon;
+  d::PipelineOptions options;
   options.max_pairs = static_cast<std::uint64_t>(cli.get_int("pairs", 0, 1'000'000'000));
-  auto pipeline = handgrid::daemon::make_pipeline(config, options);
+  auto pipeline = d::make_pipeline(config, options);
   std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
-            << "handgridd: tracking; Ctrl-C stops" << std::endl;
-  handgrid::daemon::OutputsRunner outputs(config, pipeline.recognising);
+            << "handgridd: tracking; Ctrl-C stops, SIGHUP reloads the configuration" << std::endl;
+  d::TrackingPipeline& tracking = *pipeline.pipeline;
+  d::OutputsRunner outputs(config, pipeline.recognising,
+                           [&tracking] { return tracking.camera_health(); });
+  // The live keys, as the started configuration and every accepted reload set them.
+  std::atomic<double> print_hz{config.hand_positions_hz};
+  d::LiveConfig live(
+      config,
+      [&outputs, &print_hz](const d::DaemonConfig& applied) {
+        d::set_log_level(d::parse_log_level(applied.log_level).value_or(d::LogLevel::info));
+        print_hz = applied.hand_positions_hz;
+        outputs.set_health_timeouts(d::health_timeouts(applied));
+      },
+      [&outputs](bool rejected) { outputs.set_config_rejected(rejected); });
   outputs.start();
-  handgrid::daemon::DaemonConsole console(config, outputs);
+  d::DaemonConsole console(live, outputs);
   console.start();
-  pipeline.pipeline->start();
+  tracking.start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units
   // that wait for us only then.
-  handgrid::daemon::ServiceNotifier systemd;
+  d::ServiceNotifier systemd;
   systemd.ready();
   systemd.status("tracking: " + pipeline.description);
 
   // The snapshot has one reader, this thread: it hands every snapshot to the outputs at 100 Hz
   // and prints at the configured rate.
-  const double print_hz = config.hand_positions_hz;
-  const auto print_period =
-      std::chrono::nanoseconds(print_hz > 0 ? static_cast<long>(1e9 / print_hz) : 200'000'000L);
   const timespec wait{0, 10'000'000L};
   auto next_print = std::chrono::steady_clock::now();
+  auto next_status = next_print;
+  std::string status_line;
   PipelineSnapshot printed;
   std::uint64_t watched_pairs = 0;
   int signal_number = 0;
-  while (!pipeline.pipeline->finished()) {
-    signal_number = sigtimedwait(&stop_signals, nullptr, &wait);
+  while (!tracking.finished()) {
+    signal_number = sigtimedwait(&signals, nullptr, &wait);
+    if (signal_number == SIGHUP) {
+      const std::string outcome = live.reload_from_file();
+      d::log_message(live.rejected() ? d::LogLevel::error : d::LogLevel::info, outcome);
+      signal_number = 0;
+    }
     if (signal_number > 0) break;
-    const PipelineSnapshot& snapshot = pipeline.pipeline->snapshot();
+    const PipelineSnapshot& snapshot = tracking.snapshot();
     // The watchdog is fed only while the frame loop moves on: a stalled loop stops the
     // WATCHDOG=1 messages and systemd restarts the service.
     if (snapshot.pairs_processed != watched_pairs) {
@@ -133,15 +155,28 @@ int run(const std::vector<std::string>& args) {
     }
     outputs.offer(snapshot);
     const auto now = std::chrono::steady_clock::now();
-    if (print_hz > 0 && snapshot.pairs_processed != printed.pairs_processed && now >= next_print) {
+    // `systemctl status` shows the state, its reason and the frame rate, once a second.
+    if (systemd.enabled() && now >= next_status) {
+      next_status = now + std::chrono::seconds(1);
+      const auto report = outputs.report();
+      char rate[32];
+      std::snprintf(rate, sizeof rate, "%.1f fps", snapshot.fps);
+      const std::string line = std::string(d::health_name(report.state.health)) +
+                               (report.reason.empty() ? "" : " (" + report.reason + ")") + ", " +
+                               rate;
+      if (line != status_line) systemd.status(line);
+      status_line = line;
+    }
+    const double hz = print_hz;
+    if (hz > 0 && snapshot.pairs_processed != printed.pairs_processed && now >= next_print) {
       print_snapshot(snapshot, printed);
       printed = snapshot;
-      next_print = now + print_period;
+      next_print = now + std::chrono::nanoseconds(static_cast<long>(1e9 / hz));
     }
   }
   systemd.stopping();
-  pipeline.pipeline->stop();
-  const PipelineSnapshot& last = pipeline.pipeline->snapshot();
+  tracking.stop();
+  const PipelineSnapshot& last = tracking.snapshot();
   outputs.offer(last);
   console.stop();
   outputs.stop();

@@ -2,6 +2,7 @@
 // validation and the reference page are generated from this table.
 #include "daemon/config/daemon_config.hpp"
 
+#include "base/install_paths.hpp"
 #include "drivers/modbus/client_allowlist.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -37,7 +38,18 @@ struct KeySpec {
   const char* help;
   // Stores a validated value; only called after the node passed the type and range checks.
   std::function<void(DaemonConfig&, const YAML::Node&, const std::filesystem::path& base)> store;
+  KeyChange change = KeyChange::restart;
 };
+
+// The keys a reload or `config set` applies at once; each is read where it is used on every
+// use (the main loop, the log, the console, the outputs runner). Everything else is opened or
+// built once at start (cameras, tracker, recogniser, output ports, GPIO lines) and needs a
+// restart.
+const std::set<std::string>& live_keys() {
+  static const std::set<std::string> keys = {"log.level", "log.hand_positions_hz", "console.pin",
+                                             "health.stall_timeout_ms", "health.boot_grace_s"};
+  return keys;
+}
 
 // One key of the V4L2 camera `index` (cameras.v4l2.cam0.device, ...).
 KeySpec v4l2_key(int index, const char* leaf, KeyType type, const char* default_text, double min,
@@ -138,12 +150,38 @@ std::vector<KeySpec> with_v4l2_camera_keys(const std::vector<KeySpec>& keys) {
 const std::vector<KeySpec>& declared_keys();
 
 const std::vector<KeySpec>& schema() {
-  static const std::vector<KeySpec> keys = with_v4l2_camera_keys(declared_keys());
+  static const std::vector<KeySpec> keys = [] {
+    std::vector<KeySpec> all = with_v4l2_camera_keys(declared_keys());
+    for (auto& key : all) {
+      if (live_keys().count(key.key) != 0) key.change = KeyChange::live;
+    }
+    return all;
+  }();
   return keys;
+}
+
+const KeySpec* find_key(const std::string& key) {
+  for (const auto& s : schema()) {
+    if (key == s.key) return &s;
+  }
+  return nullptr;
 }
 
 const std::vector<KeySpec>& declared_keys() {
   static const std::vector<KeySpec> keys = {
+      {"board",
+       KeyType::text,
+       "",
+       0,
+       0,
+       {},
+       "Board this appliance runs on (raspberry-pi-4, raspberry-pi-5, generic-aarch64, "
+       "x86-dev-host): its file in share/handgrid/board gives the defaults of the lights' chip "
+       "and lines, the console UART and baud, the CAN interface and the RS-485 port; any key "
+       "set in this file overrides the board's value (docs/config.md, Boards). Empty: none.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.board = n.as<std::string>();
+       }},
       {"cameras.backend",
        KeyType::choice,
        "replay",
@@ -188,6 +226,18 @@ const std::vector<KeySpec>& declared_keys() {
        "pipeline takes them (for benchmarks and tests).",
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.replay_recorded_speed = n.as<std::string>() == "recorded";
+       }},
+      {"cameras.replay.hold_after_frames",
+       KeyType::integer,
+       "0",
+       0,
+       1e9,
+       {},
+       "Diagnostic: after this many frames per camera the replay stops delivering and holds, "
+       "as a hung camera driver would, so the stall fault, the lights and the systemd watchdog "
+       "can be checked on site. 0: never.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.replay_hold_after_frames = n.as<std::uint64_t>();
        }},
       {"cameras.pairing_tolerance_us",
        KeyType::integer,
@@ -340,6 +390,39 @@ const std::vector<KeySpec>& declared_keys() {
        "Rate of the live hand-position lines on standard output; 0 turns them off.",
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.hand_positions_hz = n.as<double>();
+       }},
+      {"log.level",
+       KeyType::choice,
+       "info",
+       0,
+       0,
+       {"error", "warning", "info", "debug"},
+       "Least severe log messages written: `error`, `warning`, `info` (state changes, outputs "
+       "opened, reloads) or `debug`. The console's `log level` changes it until the next reload.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.log_level = n.as<std::string>();
+       }},
+      {"health.stall_timeout_ms",
+       KeyType::integer,
+       "1000",
+       100,
+       60000,
+       {},
+       "No frame pair tracked for this long is a fault (tracking stalled): red light, "
+       "fault_tracking_stalled.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.health_stall_timeout_us = n.as<std::int64_t>() * 1000;
+       }},
+      {"health.boot_grace_s",
+       KeyType::number,
+       "10",
+       0,
+       600,
+       {},
+       "Time after start the cameras have to deliver a first pair before its absence is a "
+       "fault; until then the state is booting.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.health_boot_grace_us = static_cast<std::int64_t>(n.as<double>() * 1e6);
        }},
       // outputs.modbus: one block, kept together (docs/modbus.md explains each key).
       {"outputs.modbus.tcp.enabled",
@@ -849,6 +932,116 @@ ConfigError::ConfigError(std::filesystem::path file, std::vector<ConfigProblem> 
       }()),
       problems_(std::move(problems)) {}
 
+namespace {
+
+std::string yaml_text_of(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+// Stores every leaf that passes its checks, remembering its text; the rest become problems.
+void apply_leaves(const std::vector<std::pair<std::string, YAML::Node>>& leaves,
+                  const std::filesystem::path& base, DaemonConfig& config,
+                  std::vector<ConfigProblem>& problems, const std::string& origin) {
+  for (const auto& [key, node] : leaves) {
+    const KeySpec* spec = find_key(key);
+    // A board's problems name the board file in `origin`; its lines are not the config's.
+    const int line = origin.empty() ? node.Mark().line + 1 : 0;
+    const int column = origin.empty() ? node.Mark().column + 1 : 0;
+    if (spec == nullptr) {
+      problems.push_back(
+          {line, column, origin + key, "unknown key (see docs/config.md for the keys)"});
+      continue;
+    }
+    if (node.IsNull()) continue;  // an empty value keeps the default
+    if (auto problem = check_value(*spec, node); !problem.empty()) {
+      problems.push_back({line, column, origin + key, problem});
+      continue;
+    }
+    try {
+      spec->store(config, node, base);
+      config.values[key] = yaml_text_of(node);
+    } catch (const std::invalid_argument& e) {
+      problems.push_back({line, column, origin + key, e.what()});  // a value only its key can judge
+    }
+  }
+}
+
+// A board file's values under the configuration keys they are the defaults of.
+std::vector<std::pair<std::string, YAML::Node>> board_leaves(const YAML::Node& board) {
+  std::vector<std::pair<std::string, YAML::Node>> leaves;
+  const auto add = [&leaves](const std::string& key, const YAML::Node& node) {
+    if (node && node.IsScalar() && !node.Scalar().empty()) leaves.emplace_back(key, node);
+  };
+  const YAML::Node gpio = board["gpio"];
+  if (gpio) {
+    add("outputs.lights.chip", gpio["chip_label"]);
+    const YAML::Node lights = gpio["lights"];
+    if (lights) {
+      // An RGB light's blue channel is on the degraded line (docs/lights.md, Wiring).
+      add("outputs.lights.green", lights["running"]);
+      add("outputs.lights.amber", lights["degraded"]);
+      add("outputs.lights.blue", lights["degraded"]);
+      add("outputs.lights.red", lights["fault"]);
+    }
+  }
+  if (board["console"]) {
+    add("console.device", board["console"]["uart"]);
+    add("console.baud", board["console"]["baud"]);
+  }
+  if (board["can"]) add("outputs.can.interface", board["can"]["interface"]);
+  if (board["rs485"]) add("outputs.modbus.rtu.device", board["rs485"]["port"]);
+  return leaves;
+}
+
+// Reads board/<name>.yaml into `config`; its problems name the board file.
+void apply_board(const std::string& name, DaemonConfig& config,
+                 std::vector<ConfigProblem>& problems) {
+  if (name.empty() || name.find_first_of("/\\") != std::string::npos || name[0] == '.') {
+    problems.push_back({0, 0, "board",
+                        "'" + name + "' is not a board name (expected e.g. " +
+                            "raspberry-pi-4; the files are in " + board_dir().string() + ")"});
+    return;
+  }
+  const std::filesystem::path file = board_dir() / (name + ".yaml");
+  YAML::Node board;
+  try {
+    board = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    problems.push_back({0, 0, "board",
+                        "no board '" + name + "': " + file.string() +
+                            " does not exist (expected one of the files in " +
+                            board_dir().string() + ")"});
+    return;
+  } catch (const YAML::Exception& e) {
+    problems.push_back({0, 0, "board", file.string() + ": " + e.what()});
+    return;
+  }
+  if (!board.IsMap()) {
+    problems.push_back({0, 0, "board", file.string() + " is not a map (expected a board file)"});
+    return;
+  }
+  config.board = name;
+  apply_leaves(board_leaves(board), file.parent_path(), config, problems, "board " + name + ": ");
+}
+
+}  // namespace
+
+std::filesystem::path board_dir() { return share_dir() / "board"; }
+
+const std::string& embedded_default_yaml() {
+  static const std::string text =
+      "outputs:\n"
+      "  modbus:\n"
+      "    tcp:\n"
+      "      enabled: true\n"
+      "      address: 127.0.0.1\n"
+      "      port: 1502\n"
+      "      write_allowlist: [127.0.0.1]\n";
+  return text;
+}
+
 DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::path& file_name) {
   YAML::Node root;
   try {
@@ -867,28 +1060,12 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::p
   std::vector<std::pair<std::string, YAML::Node>> leaves;
   std::vector<ConfigProblem> problems;
   collect(root, "", leaves, problems);
-  const std::filesystem::path base = file_name.parent_path();
-  for (const auto& [key, node] : leaves) {
-    const KeySpec* spec = nullptr;
-    for (const auto& s : schema()) {
-      if (key == s.key) spec = &s;
-    }
-    const int line = node.Mark().line + 1, column = node.Mark().column + 1;
-    if (spec == nullptr) {
-      problems.push_back({line, column, key, "unknown key (see docs/config.md for the keys)"});
-      continue;
-    }
-    if (node.IsNull()) continue;  // an empty value keeps the default
-    if (auto problem = check_value(*spec, node); !problem.empty()) {
-      problems.push_back({line, column, key, problem});
-      continue;
-    }
-    try {
-      spec->store(config, node, base);
-    } catch (const std::invalid_argument& e) {
-      problems.push_back({line, column, key, e.what()});  // a value only its key can judge
-    }
+  // The board's values first, so every key of the file overrides them.
+  const YAML::Node board = root["board"];
+  if (board && board.IsScalar() && !board.Scalar().empty()) {
+    apply_board(board.Scalar(), config, problems);
   }
+  apply_leaves(leaves, file_name.parent_path(), config, problems, "");
   if (!config.recognition_model.empty() && !std::filesystem::exists(config.recognition_model)) {
     problems.push_back({0, 0, "recognition.model",
                         config.recognition_model.string() +
@@ -929,12 +1106,87 @@ std::string config_reference_markdown() {
       << "Generated by `handgridd --config-reference` from the schema in "
          "`daemon/config/config_schema.cpp`. Keys are nested YAML maps; `a.b` means\n"
          "`a:` then `b:` inside it. An empty value keeps the default.\n\n"
-      << "| key | type | default | range | description |\n|---|---|---|---|---|\n";
+      << "SIGHUP, and the console's `config set`, validate the new values first and keep running\n"
+         "on the old ones when they are invalid. A key marked *live* then takes its new value at\n"
+         "once; a key marked *restart* keeps its old value until the daemon is restarted\n"
+         "(`systemctl restart handgridd`), and the daemon says which keys are waiting.\n\n"
+      << "| key | type | default | range | on reload | description |\n"
+         "|---|---|---|---|---|---|\n";
   for (const auto& s : schema()) {
     out << "| `" << s.key << "` | " << type_name(s) << " | `" << s.default_text << "` | "
-        << format_range(s) << " | " << s.help << " |\n";
+        << format_range(s) << " | " << (s.change == KeyChange::live ? "live" : "restart") << " | "
+        << s.help << " |\n";
   }
+  out << "\n## Boards\n\n"
+         "`board: NAME` reads `share/handgrid/board/NAME.yaml` (the files of `board/`) before the\n"
+         "rest of the file, and its values become the defaults of these keys; a key set in the\n"
+         "configuration file overrides the board's value.\n\n"
+         "| board file | key |\n|---|---|\n"
+         "| gpio.chip_label | `outputs.lights.chip` |\n"
+         "| gpio.lights.running | `outputs.lights.green` |\n"
+         "| gpio.lights.degraded | `outputs.lights.amber`, `outputs.lights.blue` |\n"
+         "| gpio.lights.fault | `outputs.lights.red` |\n"
+         "| console.uart (when not empty) | `console.device` |\n"
+         "| console.baud | `console.baud` |\n"
+         "| can.interface | `outputs.can.interface` |\n"
+         "| rs485.port (when not empty) | `outputs.modbus.rtu.device` |\n\n"
+         "The board file's camera port paths, CAN bit rate and `restart_ms` are for the udev\n"
+         "rules and the network set-up the package installs, not for handgridd.\n";
   return out.str();
+}
+
+std::vector<std::pair<std::string, KeyChange>> changed_keys(const DaemonConfig& before,
+                                                            const DaemonConfig& after) {
+  std::vector<std::pair<std::string, KeyChange>> changed;
+  for (const auto& spec : schema()) {
+    const auto a = config_value(before, spec.key);
+    const auto b = config_value(after, spec.key);
+    if (a != b) changed.emplace_back(spec.key, spec.change);
+  }
+  return changed;
+}
+
+std::optional<std::string> config_value(const DaemonConfig& config, const std::string& key) {
+  const KeySpec* spec = find_key(key);
+  if (spec == nullptr) return std::nullopt;
+  const auto found = config.values.find(key);
+  return found != config.values.end() ? found->second : std::string(spec->default_text);
+}
+
+std::vector<std::string> config_keys() {
+  std::vector<std::string> keys;
+  for (const auto& spec : schema()) keys.emplace_back(spec.key);
+  return keys;
+}
+
+std::string yaml_with_value(const std::string& yaml_text, const std::string& key,
+                            const std::string& value_text) {
+  if (find_key(key) == nullptr) {
+    throw std::invalid_argument("no key '" + key + "' (see docs/config.md for the keys)");
+  }
+  YAML::Node root = yaml_text.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(yaml_text);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::ParserException& e) {
+    throw std::invalid_argument("'" + value_text + "' is not a YAML value: " + e.msg);
+  }
+  // Walk (and create) the maps of the key's path, then set its leaf.
+  std::vector<std::string> parts;
+  std::stringstream path(key);
+  for (std::string part; std::getline(path, part, '.');) parts.push_back(part);
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child = chain.back()[parts[i]];
+    if (!child.IsMap()) child = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(child);
+  }
+  chain.back()[parts.back()] = value;
+  for (std::size_t i = chain.size() - 1; i > 0; --i) chain[i - 1][parts[i - 1]] = chain[i];
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace handgrid::daemon

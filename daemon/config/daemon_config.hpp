@@ -12,6 +12,8 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,11 +45,17 @@ inline drivers::StatusLightsConfig default_lights() {
 
 struct DaemonConfig {
   std::filesystem::path source;  // file the values came from; empty for the embedded default
+  // Every key the board file or the configuration file set, with its value as YAML text (the
+  // board's first, the file's over them): what `config get` shows and what a reload compares.
+  std::map<std::string, std::string> values;
+
+  std::string board;  // empty: none; else a board/<name>.yaml whose values are the defaults
 
   CameraBackend camera_backend = CameraBackend::replay;
   std::filesystem::path replay_recording;  // empty: the embedded simulated recording
   bool replay_loop = true;
   bool replay_recorded_speed = true;
+  std::uint64_t replay_hold_after_frames = 0;  // diagnostic: stop delivering after this many
   std::int64_t pairing_tolerance_us = 8333;
   // V4L2 back end: cam0 and cam1 in the calibration's camera order.
   std::array<drivers::V4l2CameraConfig, 2> v4l2_cameras = default_v4l2_cameras();
@@ -73,6 +81,11 @@ struct DaemonConfig {
   };
 
   double hand_positions_hz = 10.0;
+  std::string log_level = "info";
+
+  // health: the state machine's timeouts (daemon/health).
+  std::int64_t health_stall_timeout_us = 1'000'000;
+  std::int64_t health_boot_grace_us = 10'000'000;
 
   // outputs.modbus: the Modbus TCP server and RTU slave for the robot controller (docs/modbus.md).
   drivers::modbus::ServerOptions modbus;
@@ -108,11 +121,36 @@ class ConfigError : public std::runtime_error {
   std::vector<ConfigProblem> problems_;
 };
 
+// How a key takes a new value on SIGHUP or `config set`.
+enum class KeyChange {
+  live,     // applied at once
+  restart,  // kept until the daemon restarts
+};
+
+// The keys whose values differ between two configurations, each with how it changes.
+std::vector<std::pair<std::string, KeyChange>> changed_keys(const DaemonConfig& before,
+                                                            const DaemonConfig& after);
+// The value of `key`: as the files set it, else its default; nullopt for an unknown key.
+std::optional<std::string> config_value(const DaemonConfig& config, const std::string& key);
+// Every key of the schema, in the reference's order.
+std::vector<std::string> config_keys();
+// `yaml_text` with `key` set to `value_text` (a YAML value), for `config set`; the result is
+// not validated. Throws std::invalid_argument for an unknown key or a value that is no YAML.
+std::string yaml_with_value(const std::string& yaml_text, const std::string& key,
+                            const std::string& value_text);
+
 // `lights` with the chip and polarity every lamp shares.
 drivers::StatusLightsConfig status_lights_config(const DaemonConfig& config);
 
 // Reads and validates a YAML file; relative paths in it are relative to the file's folder.
+// A `board: NAME` key reads <board_dir>/NAME.yaml first; the file's own keys override it.
 DaemonConfig load_config(const std::filesystem::path& file);
+// The embedded default's YAML: the development setup, the simulated replay and Modbus TCP on
+// this machine only, on an unprivileged port (docs/modbus.md). parse_config of it, with an empty
+// file name, is the configuration without --config and without an installed file.
+const std::string& embedded_default_yaml();
+// Where board files are looked up: share/handgrid/board.
+std::filesystem::path board_dir();
 // Validates YAML text as if read from `file_name` (for tests and `config check`).
 DaemonConfig parse_config(const std::string& yaml_text, const std::filesystem::path& file_name);
 // The reference page of every key: type, default, range and description, as Markdown.

@@ -7,6 +7,17 @@ namespace handgrid::daemon {
 CommandInterpreter::CommandInterpreter(std::string pin)
     : pin_(std::move(pin)), unlocked_(pin_.empty()) {}
 
+CommandInterpreter::CommandInterpreter(std::function<std::string()> pin_source)
+    : pin_source_(std::move(pin_source)), pin_(pin_source_()), unlocked_(pin_.empty()) {}
+
+void CommandInterpreter::follow_pin() {
+  if (!pin_source_) return;
+  std::string pin = pin_source_();
+  if (pin == pin_) return;
+  pin_ = std::move(pin);
+  unlocked_ = pin_.empty();
+}
+
 void CommandInterpreter::add(ConsoleCommand command) {
   const std::string name = command.name;
   commands_[name] = std::move(command);
@@ -84,6 +95,7 @@ ConsoleReply CommandInterpreter::execute(std::string_view line) {
     return reply;
   }
   if (words.empty()) return reply;
+  follow_pin();
   const std::string& name = words[0];
   if (name == "help" || name == "?") return help(words);
   if (name == "lock") {

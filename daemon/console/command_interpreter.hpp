@@ -33,6 +33,9 @@ class CommandInterpreter {
 
   // An empty PIN leaves the console unlocked (the development config); the board configs set one.
   explicit CommandInterpreter(std::string pin);
+  // The PIN as the configuration says now (a reload may change it); a changed PIN locks the
+  // console again.
+  explicit CommandInterpreter(std::function<std::string()> pin_source);
 
   // Adds a command; a second command of the same name replaces the first.
   void add(ConsoleCommand command);
@@ -45,7 +48,9 @@ class CommandInterpreter {
 
  private:
   ConsoleReply help(const std::vector<std::string>& args) const;
+  void follow_pin();
 
+  std::function<std::string()> pin_source_;
   std::string pin_;
   bool unlocked_;
   unsigned failed_unlocks_ = 0;

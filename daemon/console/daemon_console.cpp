@@ -2,12 +2,11 @@
 
 #include "daemon/console/console_session.hpp"
 #include "daemon/health/health_monitor.hpp"
+#include "daemon/log/daemon_log.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace handgrid::daemon {
 namespace {
@@ -49,17 +48,74 @@ std::string fault_names(std::uint16_t bits) {
 
 ConsoleReply text(std::string t) { return ConsoleReply{std::move(t), {}}; }
 
+ConsoleReply config_command(CommandInterpreter& interpreter, LiveConfig& live,
+                            const std::vector<std::string>& args) {
+  const std::string sub = args.size() > 1 ? args[1] : "";
+  const DaemonConfig& started = live.started();
+  if (sub == "show" && args.size() == 2) {
+    if (started.source.empty()) return text("running on the embedded default (no file)\n");
+    return text("# " + started.source.string() + "\n" + read_text_file(started.source));
+  }
+  if (sub == "check" && args.size() == 2) {
+    if (started.source.empty()) return text("running on the embedded default (no file)\n");
+    try {
+      load_config(started.source);
+      return text(started.source.string() + " is valid\n");
+    } catch (const ConfigError& e) {
+      return text(std::string(e.what()) + "\n");
+    }
+  }
+  if (sub == "get" && args.size() == 3) {
+    const auto applied = live.applied();
+    const auto value = config_value(*applied, args[2]);
+    if (!value) return text("config get: no key '" + args[2] + "' (see docs/config.md)\n");
+    const auto running = config_value(started, args[2]);
+    std::string line =
+        args[2] + ": " + *value + (applied->values.count(args[2]) == 0 ? " (default)" : "") + "\n";
+    for (const auto& [key, change] : changed_keys(started, *applied)) {
+      if (key == args[2] && change == KeyChange::restart) {
+        line += "  running with " + *running + " until a restart\n";
+      }
+    }
+    return text(line);
+  }
+  if ((sub == "set" && args.size() >= 4) || (sub == "save" && args.size() == 2)) {
+    if (!interpreter.unlocked()) return text("config " + sub + ": locked; `unlock PIN` first\n");
+    if (sub == "save") {
+      try {
+        return text(live.save() + "\n");
+      } catch (const ConfigError& e) {
+        return text("config save: not saved, the values are invalid:\n" + std::string(e.what()) +
+                    "\n");
+      }
+    }
+    std::string value = args[3];
+    for (std::size_t i = 4; i < args.size(); ++i) value += " " + args[i];
+    const std::string edited = yaml_with_value(live.editable_text(), args[2], value);
+    try {
+      DaemonConfig next = parse_config(edited, started.source);
+      return text(live.accept_unsaved(std::move(next), edited) + "\n");
+    } catch (const ConfigError& e) {
+      return text("config set: refused, nothing changed:\n" + std::string(e.what()) + "\n");
+    }
+  }
+  return text(
+      "usage: config show | check | get KEY | set KEY VALUE | save\n"
+      "  set and save need `unlock PIN`; set applies like a reload, save writes the file\n");
+}
+
 }  // namespace
 
-void add_daemon_commands(CommandInterpreter& interpreter, const DaemonConfig& config,
-                         std::function<OutputsRunner::Report()> report,
-                         std::chrono::steady_clock::time_point started) {
+void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& context) {
+  const auto report = context.report;
+  const auto started = context.started;
+  LiveConfig* live = context.config;
   interpreter.add(
       {"version", "version", "the daemon's version", false,
        [](const std::vector<std::string>&) { return text("handgridd " HANDGRID_VERSION "\n"); }});
   interpreter.add(
-      {"status", "status", "state, reason bits, frame rate, tracker time, uptime", false,
-       [report, started](const std::vector<std::string>&) {
+      {"status", "status", "state and reason, fault bits, frame rate, tracker time, uptime, config",
+       false, [report, started, live](const std::vector<std::string>&) {
          const auto r = report();
          const auto uptime_s = std::chrono::duration_cast<std::chrono::seconds>(
                                    std::chrono::steady_clock::now() - started)
@@ -69,10 +125,13 @@ void add_daemon_commands(CommandInterpreter& interpreter, const DaemonConfig& co
                        "pairs %llu, %.1f fps, tracker %.2f ms per pair, uptime %lld s\n",
                        static_cast<unsigned long long>(r.snapshot.pairs_processed), r.snapshot.fps,
                        r.snapshot.track_us * 1e-3, static_cast<long long>(uptime_s));
-         return text("state: " + std::string(health_name(r.state.health)) +
-                     "\nfaults: " + fault_names(r.state.fault_bits) + "\ntracking " +
-                     (r.state.tracking_enabled ? "enabled" : "disabled by the controller") + "\n" +
-                     line);
+         std::string out = "state: " + std::string(health_name(r.state.health)) +
+                           (r.reason.empty() ? "" : " (" + r.reason + ")") +
+                           "\nfaults: " + fault_names(r.state.fault_bits) + "\ntracking " +
+                           (r.state.tracking_enabled ? "enabled" : "disabled by the controller") +
+                           "\n" + line;
+         if (live != nullptr) out += "config: " + live->last_outcome() + "\n";
+         return text(out);
        }});
   interpreter.add({"hands", "hands", "live hand positions, one line per update until a key", false,
                    [report](const std::vector<std::string>&) {
@@ -92,46 +151,61 @@ void add_daemon_commands(CommandInterpreter& interpreter, const DaemonConfig& co
                      return text(action_line("left ", r.state.left) +
                                  action_line("right", r.state.right));
                    }});
-  interpreter.add(
-      {"cams", "cams", "frames dropped by capture and left unpaired", false,
-       [report, &config](const std::vector<std::string>&) {
-         const auto r = report();
-         return text(
-             "backend: " +
-             std::string(config.camera_backend == CameraBackend::replay ? "replay" : "live") +
-             "\ndropped by capture: " + std::to_string(r.snapshot.capture_dropped) +
-             "\nleft unpaired: " + std::to_string(r.snapshot.unpaired_dropped) + "\n");
-       }});
+  interpreter.add({"cams", "cams", "frames dropped by capture and left unpaired", false,
+                   [report, live](const std::vector<std::string>&) {
+                     const auto r = report();
+                     const bool replay =
+                         live == nullptr || live->started().camera_backend == CameraBackend::replay;
+                     return text(
+                         "backend: " + std::string(replay ? "replay" : "live") +
+                         "\ndropped by capture: " + std::to_string(r.snapshot.capture_dropped) +
+                         "\nleft unpaired: " + std::to_string(r.snapshot.unpaired_dropped) + "\n");
+                   }});
   interpreter.add({"outputs", "outputs", "Modbus, CAN and lights: counters and state", false,
                    [report](const std::vector<std::string>&) { return text(report().outputs); }});
-  interpreter.add({"config", "config show|check",
-                   "print the configuration file, or validate it again", false,
-                   [&config](const std::vector<std::string>& args) {
-                     if (args.size() != 2 || (args[1] != "show" && args[1] != "check")) {
-                       return text("usage: config show|check\n");
+  interpreter.add({"log", "log level [LEVEL]",
+                   "show or set the log level (error, warning, info, debug) until the next reload",
+                   false, [](const std::vector<std::string>& args) {
+                     if (args.size() < 2 || args[1] != "level" || args.size() > 3) {
+                       return text("usage: log level [error|warning|info|debug]\n");
                      }
-                     if (config.source.empty())
-                       return text("running on the embedded default (no file)\n");
-                     if (args[1] == "show") {
-                       std::ifstream in(config.source);
-                       std::stringstream body;
-                       body << in.rdbuf();
-                       return text("# " + config.source.string() + "\n" + body.str());
+                     if (args.size() == 3) {
+                       const auto level = parse_log_level(args[2]);
+                       if (!level) {
+                         return text("log level: '" + args[2] +
+                                     "' is not a level (expected error, warning, info or debug)\n");
+                       }
+                       set_log_level(*level);
                      }
-                     try {
-                       load_config(config.source);
-                       return text(config.source.string() + " is valid\n");
-                     } catch (const ConfigError& e) {
-                       return text(std::string(e.what()) + "\n");
-                     }
+                     return text("log level " + std::string(log_level_name(log_level())) + "\n");
                    }});
+  if (context.reset_steps) {
+    const auto reset = context.reset_steps;
+    interpreter.add({"reset", "reset", "restart both hands' step counters from zero", true,
+                     [reset](const std::vector<std::string>&) {
+                       reset();
+                       return text("step counters reset\n");
+                     }});
+  }
+  if (live != nullptr) {
+    interpreter.add({"config", "config show|check|get KEY|set KEY VALUE|save",
+                     "the configuration: print, validate, one key, change (like a reload), write",
+                     false, [&interpreter, live](const std::vector<std::string>& args) {
+                       return config_command(interpreter, *live, args);
+                     }});
+  }
 }
 
-DaemonConsole::DaemonConsole(const DaemonConfig& config, const OutputsRunner& outputs)
-    : config_(config), interpreter_(config.console_pin) {
-  add_daemon_commands(
-      interpreter_, config_, [&outputs] { return outputs.report(); },
-      std::chrono::steady_clock::now());
+DaemonConsole::DaemonConsole(LiveConfig& config, OutputsRunner& outputs)
+    : config_(config.started()),
+      interpreter_(
+          std::function<std::string()>([&config] { return config.applied()->console_pin; })) {
+  ConsoleContext context;
+  context.report = [&outputs] { return outputs.report(); };
+  context.config = &config;
+  context.reset_steps = [&outputs] { outputs.reset_steps(); };
+  context.started = std::chrono::steady_clock::now();
+  add_daemon_commands(interpreter_, context);
 }
 
 DaemonConsole::~DaemonConsole() { stop(); }
@@ -161,7 +235,7 @@ void DaemonConsole::run() {
         owned = true;
         reported = false;
       } catch (const std::exception& e) {
-        if (!reported) std::fprintf(stderr, "handgridd: %s; retrying every 2 s\n", e.what());
+        if (!reported) log_message(LogLevel::error, std::string(e.what()) + "; retrying every 2 s");
         reported = true;
       }
     }

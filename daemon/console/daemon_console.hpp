@@ -1,9 +1,11 @@
 // The daemon's diagnostics console: the commands a field engineer types (status, hands,
-// actions, cams, outputs, config, version) over the configured UART or the daemon's stdin, on
-// a thread of its own that reads only published copies of the appliance's state.
+// actions, grid, cams, outputs, config, log, reset, version) over the configured UART or the
+// daemon's stdin, on a thread of its own that reads only published copies of the appliance's
+// state.
 #pragma once
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/config/live_config.hpp"
 #include "daemon/console/command_interpreter.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
 
@@ -16,14 +18,21 @@
 
 namespace handgrid::daemon {
 
-// The console's commands over a source of reports; shared by the serial console and tests.
-void add_daemon_commands(CommandInterpreter& interpreter, const DaemonConfig& config,
-                         std::function<OutputsRunner::Report()> report,
-                         std::chrono::steady_clock::time_point started);
+// What the commands read and act on.
+struct ConsoleContext {
+  std::function<OutputsRunner::Report()> report;
+  LiveConfig* config = nullptr;       // config show|check|get|set|save, the reload outcome
+  std::function<void()> reset_steps;  // `reset`
+  std::chrono::steady_clock::time_point started;
+};
+
+// The console's commands; shared by the serial console and tests.
+void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& context);
 
 class DaemonConsole {
  public:
-  DaemonConsole(const DaemonConfig& config, const OutputsRunner& outputs);
+  // Serves the started configuration's console.device; the PIN follows reloads.
+  DaemonConsole(LiveConfig& config, OutputsRunner& outputs);
   ~DaemonConsole();
   DaemonConsole(const DaemonConsole&) = delete;
   DaemonConsole& operator=(const DaemonConsole&) = delete;
@@ -36,7 +45,7 @@ class DaemonConsole {
  private:
   void run();
 
-  const DaemonConfig& config_;
+  const DaemonConfig& config_;  // the started one: console.device and baud need a restart
   CommandInterpreter interpreter_;
   std::atomic<bool> stop_{false};
   std::thread thread_;

@@ -50,6 +50,8 @@ class HealthMonitor {
 
   // How many times the state changed, for the console and the log.
   std::uint64_t transitions() const { return transitions_; }
+  // A reload may change the timeouts; the next evaluation uses them.
+  void set_timeouts(const HealthTimeouts& timeouts) { timeouts_ = timeouts; }
 
  private:
   HealthTimeouts timeouts_;

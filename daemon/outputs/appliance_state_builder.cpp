@@ -1,5 +1,4 @@
-// Health follows the fault bits: anything that makes the hands untrustworthy is a fault, anything
-// that leaves them trustworthy but reduced is degraded.
+// A disabled tracker hides the hands; steps count from the last reset.
 #include "daemon/outputs/appliance_state_builder.hpp"
 
 namespace handgrid::daemon {
@@ -26,7 +25,8 @@ void copy_hand(const HandSnapshot& from, std::uint64_t steps_at_reset, bool trac
 }  // namespace
 
 drivers::ApplianceState appliance_state_from(const PipelineSnapshot& snapshot,
-                                             const OutputsCondition& condition) {
+                                             const OutputsCondition& condition,
+                                             const HealthReport& health) {
   drivers::ApplianceState state;
   state.tracking_enabled = condition.tracking_enabled;
   state.frame_counter = static_cast<std::uint32_t>(snapshot.pairs_processed);
@@ -36,32 +36,8 @@ drivers::ApplianceState appliance_state_from(const PipelineSnapshot& snapshot,
   copy_hand(snapshot.left, condition.left_steps_at_reset, condition.tracking_enabled, state.left);
   copy_hand(snapshot.right, condition.right_steps_at_reset, condition.tracking_enabled,
             state.right);
-
-  std::uint16_t faults = 0;
-  if (!condition.tracking_enabled) faults |= drivers::fault_tracking_disabled;
-  if (condition.tracking_stalled) faults |= drivers::fault_tracking_stalled;
-  if (condition.heartbeat_lost) faults |= drivers::fault_heartbeat_lost;
-  if (condition.camera_degraded) faults |= drivers::fault_camera_degraded;
-  if (condition.output_failed) faults |= drivers::fault_output;
-  if (!condition.recognition_running) faults |= drivers::fault_recognition_off;
-  state.fault_bits = faults;
-
-  const bool untrustworthy =
-      (faults & (drivers::fault_tracking_disabled | drivers::fault_tracking_stalled |
-                 drivers::fault_heartbeat_lost)) != 0;
-  const bool reduced = condition.camera_degraded || condition.output_failed ||
-                       (condition.recognition_expected && !condition.recognition_running);
-  if (condition.stopping) {
-    state.health = drivers::Health::stopping;
-  } else if (snapshot.pairs_processed == 0) {
-    state.health = drivers::Health::booting;
-  } else if (untrustworthy) {
-    state.health = drivers::Health::fault;
-  } else if (reduced) {
-    state.health = drivers::Health::degraded;
-  } else {
-    state.health = drivers::Health::running;
-  }
+  state.health = health.health;
+  state.fault_bits = health.fault_bits;
   return state;
 }
 

@@ -1,6 +1,8 @@
 // The runner's loop, the controller commands' effects, and the faults it can see from here.
 #include "daemon/outputs/outputs_runner.hpp"
 
+#include "daemon/log/daemon_log.hpp"
+
 #include <chrono>
 #include <cstdio>
 
@@ -9,7 +11,6 @@ namespace {
 
 // Faster than the cameras' 60 fps, so every pair reaches the outputs.
 constexpr auto kPeriod = std::chrono::milliseconds(10);
-constexpr std::int64_t kStallTimeoutUs = 1'000'000;
 // A drop within this window keeps fault_camera_degraded up, so a burst is seen by a slow poller.
 constexpr std::int64_t kDropWindowUs = 2'000'000;
 
@@ -19,16 +20,29 @@ std::int64_t now_us() {
       .count();
 }
 
-void log_line(const std::string& text) {
-  std::printf("handgridd: %s\n", text.c_str());
-  std::fflush(stdout);
+void log_line(const std::string& text) { log_message(LogLevel::info, text); }
+
+bool delivering(drivers::CameraState state) {
+  // Back ends that cannot fail (the replay) report `unknown`; they deliver while running.
+  return state == drivers::CameraState::streaming || state == drivers::CameraState::unknown;
 }
 
 }  // namespace
 
-OutputsRunner::OutputsRunner(const DaemonConfig& config, bool recognising) : config_(config) {
-  condition_.recognition_expected = config.recognition_enabled;
-  condition_.recognition_running = recognising;
+HealthTimeouts health_timeouts(const DaemonConfig& config) {
+  HealthTimeouts t;
+  t.stall_us = config.health_stall_timeout_us;
+  t.boot_grace_us = config.health_boot_grace_us;
+  t.heartbeat_us = config.modbus.heartbeat_timeout_us;
+  return t;
+}
+
+OutputsRunner::OutputsRunner(const DaemonConfig& config, bool recognising,
+                             CameraHealthSource cameras)
+    : config_(config),
+      cameras_(std::move(cameras)),
+      health_(health_timeouts(config), now_us()),
+      recognising_(recognising) {
   if (config.modbus.tcp.enabled || config.modbus.rtu.enabled) {
     modbus_ = drivers::modbus::make_modbus_server(config.modbus, commands_);
   }
@@ -50,7 +64,7 @@ void OutputsRunner::start() {
                  config_.modbus.rtu.device);
       }
     } catch (const drivers::modbus::ModbusError& e) {
-      std::fprintf(stderr, "handgridd: %s; tracking goes on without Modbus\n", e.what());
+      log_message(LogLevel::error, std::string(e.what()) + "; tracking goes on without Modbus");
       modbus_.reset();
       modbus_failed_ = true;
     }
@@ -67,7 +81,8 @@ void OutputsRunner::start() {
       lights_->start();
       log_line("status lights on GPIO chip " + config_.lights_chip + " (docs/lights.md)");
     } catch (const drivers::GpioError& e) {
-      std::fprintf(stderr, "handgridd: %s; tracking goes on without the status lights\n", e.what());
+      log_message(LogLevel::error,
+                  std::string(e.what()) + "; tracking goes on without the status lights");
       lights_.reset();
       gpio_.reset();
       lights_failed_ = true;
@@ -134,6 +149,22 @@ void OutputsRunner::offer(const PipelineSnapshot& snapshot) {
   offered_.publish();
 }
 
+void OutputsRunner::set_config_rejected(bool rejected) { config_rejected_ = rejected; }
+
+void OutputsRunner::set_health_timeouts(const HealthTimeouts& timeouts) {
+  std::lock_guard lock(timeouts_mutex_);
+  timeouts_ = timeouts;
+  timeouts_changed_ = true;
+}
+
+void OutputsRunner::reset_steps() {
+  commands_.submit({drivers::ControllerCommand::Kind::reset_steps, 0});
+}
+
+std::uint16_t OutputsRunner::modbus_tcp_port() const {
+  return modbus_ && config_.modbus.tcp.enabled ? modbus_->tcp_port() : 0;
+}
+
 void OutputsRunner::run() {
   std::unique_lock lock(mutex_);
   while (!stopping_) {
@@ -142,57 +173,89 @@ void OutputsRunner::run() {
     lock.lock();
     wake_.wait_for(lock, kPeriod, [this] { return stopping_; });
   }
-  condition_.stopping = true;
+  stopping_published_ = true;
   lock.unlock();
   step(now_us());
 }
 
 void OutputsRunner::step(std::int64_t now) {
   const PipelineSnapshot& snapshot = offered_.latest();
-  for (const auto& command : commands_.take()) apply(command, snapshot);
+  for (const auto& command : commands_.take()) apply(command, snapshot, now);
+  {
+    std::lock_guard lock(timeouts_mutex_);
+    if (timeouts_changed_) health_.set_timeouts(timeouts_);
+    timeouts_changed_ = false;
+  }
 
+  HealthInputs in;
+  in.now_us = now;
   if (snapshot.pairs_processed != last_pairs_) {
     last_pairs_ = snapshot.pairs_processed;
     last_pair_change_us_ = now;
   }
-  condition_.tracking_stalled =
-      snapshot.pairs_processed > 0 && now - last_pair_change_us_ > kStallTimeoutUs;
+  in.last_pair_us = snapshot.pairs_processed > 0 ? last_pair_change_us_ : 0;
   const std::uint64_t drops = snapshot.capture_dropped + snapshot.unpaired_dropped;
   if (drops != last_drops_) {
     last_drops_ = drops;
     last_drop_us_ = now;
   }
-  condition_.camera_degraded = last_drop_us_ >= 0 && now - last_drop_us_ < kDropWindowUs;
-
-  const bool heartbeat_lost = modbus_ && modbus_->heartbeat_lost();
-  if (heartbeat_lost != condition_.heartbeat_lost) {
-    log_line(heartbeat_lost ? "controller heartbeat lost: fault until it writes the heartbeat "
-                              "register again (outputs.modbus.heartbeat_timeout_s)"
-                            : "controller heartbeat back");
+  in.cameras_dropping = last_drop_us_ >= 0 && now - last_drop_us_ < kDropWindowUs;
+  if (cameras_) {
+    const auto cameras = cameras_();
+    in.cameras_configured = static_cast<int>(cameras.size());
+    in.cameras_streaming = 0;
+    for (const auto& camera : cameras) {
+      if (delivering(camera.state)) ++in.cameras_streaming;
+      if (camera.state == drivers::CameraState::lost ||
+          camera.state == drivers::CameraState::reopening) {
+        ++in.cameras_lost;
+      }
+    }
+  } else {
+    in.cameras_streaming = in.cameras_configured;
   }
-  condition_.heartbeat_lost = heartbeat_lost;
-  condition_.output_failed = modbus_failed_ || lights_failed_ ||
+  in.tracking_enabled = condition_.tracking_enabled;
+  in.recognition_ok = recognising_ || !config_.recognition_enabled;
+  const bool output_failed = modbus_failed_ || lights_failed_ ||
                              (modbus_ && modbus_->counters().rtu_port_failed) ||
                              (can_ && can_->status().fault());
-  const drivers::ApplianceState state = appliance_state_from(snapshot, condition_);
+  in.output_fault_bits = output_failed ? drivers::fault_output : 0;
+  // The heartbeat is watched from the controller's first write on, by Modbus or CAN alike.
+  in.heartbeat_required = last_heartbeat_us_ != 0 && config_.modbus.heartbeat_timeout_us > 0;
+  in.last_heartbeat_us = last_heartbeat_us_;
+  in.config_rejected = config_rejected_;
+  in.stopping = stopping_published_;
+
+  HealthReport health = health_.evaluate(in);
+  // The bit says recognition is not running, also when the configuration turned it off.
+  if (!recognising_) health.fault_bits |= drivers::fault_recognition_off;
+  if (health.health != last_health_ || health.reason != last_reason_) {
+    log_message(health.health == drivers::Health::fault ? LogLevel::warning : LogLevel::info,
+                "health " + std::string(health_name(health.health)) +
+                    (health.reason.empty() ? std::string() : ": " + health.reason));
+    last_health_ = health.health;
+    last_reason_ = health.reason;
+  }
+  const drivers::ApplianceState state = appliance_state_from(snapshot, condition_, health);
   if (modbus_) modbus_->publish(state);
   if (can_) can_->publish(state);
   if (lights_) lights_->publish(state);
 
   std::lock_guard lock(report_mutex_);
   report_.state = state;
+  report_.reason = health.reason;
   report_.snapshot = snapshot;
 }
 
 void OutputsRunner::apply(const drivers::ControllerCommand& command,
-                          const PipelineSnapshot& snapshot) {
+                          const PipelineSnapshot& snapshot, std::int64_t now) {
   using Kind = drivers::ControllerCommand::Kind;
   switch (command.kind) {
     case Kind::heartbeat:
-      if (!heartbeat_seen_) {
+      if (last_heartbeat_us_ == 0) {
         log_line("controller heartbeat received; it is now watched");
-        heartbeat_seen_ = true;
       }
+      last_heartbeat_us_ = now;
       break;
     case Kind::set_tracking: {
       const bool enable = command.value != 0;
@@ -207,9 +270,8 @@ void OutputsRunner::apply(const drivers::ControllerCommand& command,
     case Kind::reset_steps:
       condition_.left_steps_at_reset = snapshot.left.recognition.steps_completed;
       condition_.right_steps_at_reset = snapshot.right.recognition.steps_completed;
-      log_line("the controller reset the step counters (left " +
-               std::to_string(condition_.left_steps_at_reset) + ", right " +
-               std::to_string(condition_.right_steps_at_reset) + " steps before)");
+      log_line("step counters reset (left " + std::to_string(condition_.left_steps_at_reset) +
+               ", right " + std::to_string(condition_.right_steps_at_reset) + " steps before)");
       break;
     case Kind::select_task_model:
       // One model is loaded (recognition.model); it is task model 0.

@@ -1,5 +1,5 @@
-// The daemon's ApplianceState from a pipeline snapshot: health, fault bits, the controller's
-// commands' effects.
+// The daemon's ApplianceState from a pipeline snapshot, the controller's commands' effects and
+// the health state machine's verdict.
 #include "daemon/outputs/appliance_state_builder.hpp"
 
 #include <gtest/gtest.h>
@@ -22,10 +22,11 @@ PipelineSnapshot tracked_snapshot() {
   return s;
 }
 
-TEST(ApplianceStateBuilder, BootingUntilTheFirstPairThenRunning) {
+HealthReport running() { return {drivers::Health::running, 0, ""}; }
+
+TEST(ApplianceStateBuilder, CopiesTheHandsAndTheHealthVerdict) {
   const OutputsCondition condition;
-  EXPECT_EQ(appliance_state_from(PipelineSnapshot{}, condition).health, drivers::Health::booting);
-  const auto state = appliance_state_from(tracked_snapshot(), condition);
+  const auto state = appliance_state_from(tracked_snapshot(), condition, running());
   EXPECT_EQ(state.health, drivers::Health::running);
   EXPECT_EQ(state.fault_bits, 0);
   EXPECT_EQ(state.frame_counter, 120u);
@@ -33,14 +34,18 @@ TEST(ApplianceStateBuilder, BootingUntilTheFirstPairThenRunning) {
   EXPECT_EQ(state.left.position_m[0], 0.7);
   EXPECT_EQ(state.left.action, Action::assemble);
   EXPECT_EQ(state.left.steps_completed, 5u);
+
+  const HealthReport fault{drivers::Health::fault,
+                           drivers::fault_heartbeat_lost | drivers::fault_output, "x"};
+  const auto faulted = appliance_state_from(tracked_snapshot(), condition, fault);
+  EXPECT_EQ(faulted.health, drivers::Health::fault);
+  EXPECT_EQ(faulted.fault_bits, drivers::fault_heartbeat_lost | drivers::fault_output);
 }
 
-TEST(ApplianceStateBuilder, DisabledTrackingIsAFaultWithoutHands) {
+TEST(ApplianceStateBuilder, DisabledTrackingReportsNoHands) {
   OutputsCondition condition;
   condition.tracking_enabled = false;
-  const auto state = appliance_state_from(tracked_snapshot(), condition);
-  EXPECT_EQ(state.health, drivers::Health::fault);
-  EXPECT_EQ(state.fault_bits, drivers::fault_tracking_disabled);
+  const auto state = appliance_state_from(tracked_snapshot(), condition, running());
   EXPECT_FALSE(state.tracking_enabled);
   EXPECT_FALSE(state.left.valid);
   EXPECT_FALSE(state.right.valid);
@@ -49,43 +54,13 @@ TEST(ApplianceStateBuilder, DisabledTrackingIsAFaultWithoutHands) {
 TEST(ApplianceStateBuilder, StepsCountFromTheLastReset) {
   OutputsCondition condition;
   condition.left_steps_at_reset = 5;
-  auto state = appliance_state_from(tracked_snapshot(), condition);
+  auto state = appliance_state_from(tracked_snapshot(), condition, running());
   EXPECT_EQ(state.left.steps_completed, 0u);
   EXPECT_EQ(state.left.last_step, Action::idle);
   condition.left_steps_at_reset = 3;
-  state = appliance_state_from(tracked_snapshot(), condition);
+  state = appliance_state_from(tracked_snapshot(), condition, running());
   EXPECT_EQ(state.left.steps_completed, 2u);
   EXPECT_EQ(state.left.last_step, Action::reach_bolt);
-}
-
-TEST(ApplianceStateBuilder, FaultsAndDegradations) {
-  OutputsCondition condition;
-  condition.heartbeat_lost = true;
-  auto state = appliance_state_from(tracked_snapshot(), condition);
-  EXPECT_EQ(state.health, drivers::Health::fault);
-  EXPECT_EQ(state.fault_bits, drivers::fault_heartbeat_lost);
-
-  condition = {};
-  condition.recognition_running = false;
-  state = appliance_state_from(tracked_snapshot(), condition);
-  EXPECT_EQ(state.health, drivers::Health::degraded);
-  EXPECT_EQ(state.fault_bits, drivers::fault_recognition_off);
-  // Recognition switched off in the configuration: reported, but not a degradation.
-  condition.recognition_expected = false;
-  EXPECT_EQ(appliance_state_from(tracked_snapshot(), condition).health, drivers::Health::running);
-
-  condition = {};
-  condition.output_failed = true;
-  condition.camera_degraded = true;
-  state = appliance_state_from(tracked_snapshot(), condition);
-  EXPECT_EQ(state.health, drivers::Health::degraded);
-  EXPECT_EQ(state.fault_bits, drivers::fault_output | drivers::fault_camera_degraded);
-
-  condition = {};
-  condition.tracking_stalled = true;
-  EXPECT_EQ(appliance_state_from(tracked_snapshot(), condition).health, drivers::Health::fault);
-  condition.stopping = true;
-  EXPECT_EQ(appliance_state_from(tracked_snapshot(), condition).health, drivers::Health::stopping);
 }
 
 }  // namespace
