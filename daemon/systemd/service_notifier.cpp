@@ -42,7 +42,10 @@ bool ServiceNotifier::send(const std::string& message) {
   } else {
     length += 1;  // the path's terminating NUL
   }
-  const ssize_t sent = ::sendto(fd_, message.data(), message.size(), MSG_NOSIGNAL,
+  // Never wait: the frame loop's thread sends, and a receiver that stops reading (its queue
+  // holds net.unix.max_dgram_qlen datagrams) would otherwise stall it. A message that does not
+  // fit is lost; a lost WATCHDOG=1 is sent again on the next frame.
+  const ssize_t sent = ::sendto(fd_, message.data(), message.size(), MSG_NOSIGNAL | MSG_DONTWAIT,
                                 reinterpret_cast<const sockaddr*>(&addr), length);
   return sent == static_cast<ssize_t>(message.size());
 }

@@ -1,4 +1,14 @@
 handgrid_add_test(handgrid_daemon_tests
   SOURCES config_test.cpp handoff_test.cpp health_monitor_test.cpp service_notifier_test.cpp camera_reopen_test.cpp
           console_line_editor_test.cpp console_interpreter_test.cpp console_session_test.cpp
+          outputs_health_test.cpp config_reload_test.cpp
   LIBS handgrid_daemon)
+
+# handgridd itself on the short recording the Programs.SimulateShortRecording fixture makes
+# (tests/cli/CMakeLists.txt).
+handgrid_add_test(handgrid_daemon_process_tests
+  SOURCES handgridd_process_test.cpp
+  PROPERTIES FIXTURES_REQUIRED programs_recording)
+target_compile_definitions(handgrid_daemon_process_tests PRIVATE
+  HANDGRID_PROGRAMS_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording")
+add_dependencies(handgrid_daemon_process_tests handgridd)

@@ -107,6 +107,20 @@ TEST(ServiceNotifier, IgnoresAWatchdogMeantForAnotherProcess) {
   ::unsetenv("WATCHDOG_PID");
 }
 
+TEST(ServiceNotifier, AReceiverThatStopsReadingNeverBlocksTheSender) {
+  const std::string path = socket_path("notify_full.sock");
+  NotifySocket systemd(path);
+  ::setenv("NOTIFY_SOCKET", path.c_str(), 1);
+  ServiceNotifier notifier;
+  // Far more than a datagram queue holds (net.unix.max_dgram_qlen, 10 by default); a blocking
+  // send would hang here for good.
+  int delivered = 0;
+  for (int i = 0; i < 1000; ++i) delivered += notifier.send("STATUS=" + std::to_string(i)) ? 1 : 0;
+  EXPECT_LT(delivered, 1000);
+  EXPECT_EQ(systemd.receive(), "STATUS=0");
+  ::unsetenv("NOTIFY_SOCKET");
+}
+
 TEST(ServiceNotifier, ReachesAnAbstractSocket) {
   const std::string name = "handgrid-test-" + std::to_string(::getpid());
   const int fd = ::socket(AF_UNIX, SOCK_DGRAM, 0);
