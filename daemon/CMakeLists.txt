@@ -5,12 +5,14 @@ add_library(handgrid_daemon
   console/command_interpreter.cpp
   console/console_session.cpp
   console/daemon_console.cpp
+  console/grid_command.cpp
   console/line_editor.cpp
   daemon_setup.cpp
   log/daemon_log.cpp
   health/health_monitor.cpp
   outputs/appliance_state_builder.cpp
   outputs/outputs_runner.cpp
+  pipeline/grid_top_view.cpp
   pipeline/tracking_pipeline.cpp
   systemd/service_notifier.cpp
 )

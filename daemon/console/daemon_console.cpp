@@ -1,6 +1,7 @@
 #include "daemon/console/daemon_console.hpp"
 
 #include "daemon/console/console_session.hpp"
+#include "daemon/console/grid_command.hpp"
 #include "daemon/health/health_monitor.hpp"
 #include "daemon/log/daemon_log.hpp"
 
@@ -150,6 +151,10 @@ void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& 
                      const auto r = report();
                      return text(action_line("left ", r.state.left) +
                                  action_line("right", r.state.right));
+                   }});
+  interpreter.add({"grid", "grid", "a coarse ASCII top view of the occupancy likelihood", false,
+                   [report](const std::vector<std::string>&) {
+                     return text(render_top_view(report().snapshot.grid));
                    }});
   interpreter.add({"cams", "cams", "frames dropped by capture and left unpaired", false,
                    [report, live](const std::vector<std::string>&) {

@@ -25,6 +25,17 @@ struct HandSnapshot {
   HandRecognition recognition;
 };
 
+// A coarse top view of the occupancy likelihood, for the console's `grid`: per block of grid
+// columns the largest likelihood over z, 0 (none) to 255 (1.0). Row 0 is the lowest y (the
+// worker's side), column 0 the lowest x. Fixed size, so the snapshot stays plain data.
+struct GridTopView {
+  static constexpr int kMaxColumns = 44;
+  static constexpr int kMaxRows = 22;
+  std::uint8_t columns = 0;  // 0 until the first tracked pair
+  std::uint8_t rows = 0;
+  std::uint8_t level[kMaxRows][kMaxColumns] = {};
+};
+
 struct PipelineSnapshot {
   std::uint64_t pairs_processed = 0;  // 0 until the first pair has been tracked
   std::int64_t t_us = 0;              // capture time of the last pair
@@ -34,6 +45,7 @@ struct PipelineSnapshot {
   HandSnapshot right;
   std::uint64_t capture_dropped = 0;
   std::uint64_t unpaired_dropped = 0;
+  GridTopView grid;
 };
 
 }  // namespace handgrid::daemon

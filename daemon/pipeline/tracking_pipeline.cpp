@@ -1,6 +1,7 @@
 // Threads of the data path and the per-pair tracking step.
 #include "daemon/pipeline/tracking_pipeline.hpp"
 
+#include "daemon/pipeline/grid_top_view.hpp"
 #include "drivers/camera/frame_pairer.hpp"
 #include "drivers/camera/reopen_backoff.hpp"
 
@@ -187,6 +188,7 @@ void TrackingPipeline::tracking_loop() {
       snapshot.capture_dropped = pairer.counters().overflow_dropped;
       for (const auto& queue : queues_) snapshot.capture_dropped += queue->dropped();
       snapshot.unpaired_dropped = pairer.counters().unpaired_dropped;
+      summarise_top_view(tracker_.config().grid, tracker_.cell_likelihood(), snapshot.grid);
       snapshots_.publish();
       if (options_.max_pairs != 0 && pairs >= options_.max_pairs) {
         finished_ = true;

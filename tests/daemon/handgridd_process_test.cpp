@@ -330,6 +330,11 @@ TEST_F(Handgridd, ConsoleChangesAndSavesTheConfigurationOnlyWhenUnlocked) {
       << seen_;
   EXPECT_NE(command("reset").find("step counters reset"), std::string::npos) << seen_;
   EXPECT_NE(command("log level debug").find("log level debug"), std::string::npos) << seen_;
+  // The default grid's 22 x 10 columns (1.1 x 0.5 m in 5 cm cells), one character each.
+  const std::string grid = command("grid");
+  EXPECT_NE(grid.find("far side up\r\n+----------------------+\r\n|"), std::string::npos) << grid;
+  EXPECT_NE(grid.find("|\r\n+----------------------+\r\n worker's side"), std::string::npos)
+      << grid;
 
   ASSERT_EQ(::kill(pid_, SIGTERM), 0);
   EXPECT_EQ(wait_exit(10000), 0);
