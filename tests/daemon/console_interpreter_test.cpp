@@ -98,4 +98,24 @@ TEST(CommandInterpreter, ACommandThatThrowsReportsInsteadOfCrashing) {
   EXPECT_EQ(c.execute("fail").text, "fail: camera cam1 is not open\n");
 }
 
+TEST(CommandInterpreter, APinChangedByAReloadLocksTheConsoleAgain) {
+  std::string pin;  // the configuration's console.pin, as a reload leaves it
+  CommandInterpreter c(std::function<std::string()>([&pin] { return pin; }));
+  int resets = 0;
+  c.add({"reset", "reset", "reset the step counters", true,
+         [&resets](const std::vector<std::string>&) {
+           ++resets;
+           return ConsoleReply{"steps reset\n", {}};
+         }});
+  EXPECT_EQ(c.execute("reset").text, "steps reset\n");
+  pin = "4711";
+  EXPECT_EQ(c.execute("reset").text, "reset: locked; `unlock PIN` first\n");
+  EXPECT_NE(c.execute("unlock 1234").text.find("wrong PIN"), std::string::npos);
+  EXPECT_EQ(c.execute("unlock 4711").text, "unlocked\n");
+  EXPECT_EQ(c.execute("reset").text, "steps reset\n");
+  pin = "";
+  EXPECT_EQ(c.execute("lock").text, "no PIN is configured; the console stays unlocked\n");
+  EXPECT_EQ(resets, 2);
+}
+
 }  // namespace
