@@ -157,8 +157,14 @@ void OutputsRunner::set_health_timeouts(const HealthTimeouts& timeouts) {
   timeouts_changed_ = true;
 }
 
-void OutputsRunner::reset_steps() {
-  commands_.submit({drivers::ControllerCommand::Kind::reset_steps, 0});
+void OutputsRunner::reset_steps() { console_reset_ = true; }
+
+void OutputsRunner::reset_step_counters(const PipelineSnapshot& snapshot, const char* who) {
+  condition_.left_steps_at_reset = snapshot.left.recognition.steps_completed;
+  condition_.right_steps_at_reset = snapshot.right.recognition.steps_completed;
+  log_line(std::string(who) + " reset the step counters (left " +
+           std::to_string(condition_.left_steps_at_reset) + ", right " +
+           std::to_string(condition_.right_steps_at_reset) + " steps before)");
 }
 
 std::uint16_t OutputsRunner::modbus_tcp_port() const {
@@ -181,6 +187,7 @@ void OutputsRunner::run() {
 void OutputsRunner::step(std::int64_t now) {
   const PipelineSnapshot& snapshot = offered_.latest();
   for (const auto& command : commands_.take()) apply(command, snapshot, now);
+  if (console_reset_.exchange(false)) reset_step_counters(snapshot, "the console");
   {
     std::lock_guard lock(timeouts_mutex_);
     if (timeouts_changed_) health_.set_timeouts(timeouts_);
@@ -268,10 +275,7 @@ void OutputsRunner::apply(const drivers::ControllerCommand& command,
       break;
     }
     case Kind::reset_steps:
-      condition_.left_steps_at_reset = snapshot.left.recognition.steps_completed;
-      condition_.right_steps_at_reset = snapshot.right.recognition.steps_completed;
-      log_line("step counters reset (left " + std::to_string(condition_.left_steps_at_reset) +
-               ", right " + std::to_string(condition_.right_steps_at_reset) + " steps before)");
+      reset_step_counters(snapshot, "the controller");
       break;
     case Kind::select_task_model:
       // One model is loaded (recognition.model); it is task model 0.

@@ -76,6 +76,7 @@ class OutputsRunner {
   void apply(const drivers::ControllerCommand& command, const PipelineSnapshot& snapshot,
              std::int64_t now);
   std::string outputs_text() const;
+  void reset_step_counters(const PipelineSnapshot& snapshot, const char* who);
 
   const DaemonConfig config_;
   CameraHealthSource cameras_;
@@ -102,6 +103,7 @@ class OutputsRunner {
   std::string last_reason_;
 
   std::atomic<bool> config_rejected_{false};
+  std::atomic<bool> console_reset_{false};
   std::mutex timeouts_mutex_;
   HealthTimeouts timeouts_;
   bool timeouts_changed_ = false;

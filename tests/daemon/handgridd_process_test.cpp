@@ -328,8 +328,17 @@ TEST_F(Handgridd, ConsoleChangesAndSavesTheConfigurationOnlyWhenUnlocked) {
   EXPECT_NE(read_file(config_file_).find("level: warning"), std::string::npos);
   EXPECT_NE(command("config check").find(config_file_.string() + " is valid"), std::string::npos)
       << seen_;
-  EXPECT_NE(command("reset").find("step counters reset"), std::string::npos) << seen_;
   EXPECT_NE(command("log level debug").find("log level debug"), std::string::npos) << seen_;
+  // At info and above again, so the reset's log line shows.
+  EXPECT_NE(command("reset").find("step counters reset"), std::string::npos) << seen_;
+  const auto logged_until = Clock::now() + std::chrono::seconds(10);
+  while (read_file(log_file_).find("the console reset the step counters") == std::string::npos &&
+         Clock::now() < logged_until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_NE(read_file(log_file_).find("the console reset the step counters (left 0, right 0"),
+            std::string::npos)
+      << read_file(log_file_);
   // The default grid's 22 x 10 columns (1.1 x 0.5 m in 5 cm cells), one character each.
   const std::string grid = command("grid");
   EXPECT_NE(grid.find("far side up\r\n+----------------------+\r\n|"), std::string::npos) << grid;
