@@ -283,6 +283,18 @@ double baum_welch_step(LeftRightHmm& hmm, const std::vector<Eigen::MatrixXd>& se
   return total;
 }
 
+int states_for_duration_floor(std::vector<Eigen::Index> segment_lengths,
+                              const HmmTrainingOptions& options) {
+  if (options.duration_floor <= 0.0 || segment_lengths.empty()) return options.states;
+  const auto p10 =
+      segment_lengths.begin() + static_cast<std::ptrdiff_t>(segment_lengths.size() / 10);
+  std::nth_element(segment_lengths.begin(), p10, segment_lengths.end());
+  const double floor_frames = options.duration_floor * static_cast<double>(*p10);
+  // The shortest path visits (n + 1) / 2 states.
+  const int n = 2 * static_cast<int>(std::floor(floor_frames)) - 1;
+  return std::clamp(n, options.states, std::max(options.states, options.max_states));
+}
+
 LeftRightHmm train_left_right_hmm(const std::vector<Eigen::MatrixXd>& segments,
                                   const HmmTrainingOptions& options, HmmTrainingReport* report) {
   const int minimum = (options.states + 1) / 2;

@@ -22,7 +22,19 @@ struct HmmTrainingOptions {
   // Composite training: an action gets a variant model per predecessor action seen before at
   // least this many of its segments (composite_hmm.hpp); 0 trains one model per action.
   int context_min_segments = 0;
+  // Beyond the paper: a floor on each action's duration, as a fraction of the action's
+  // 10th-percentile segment length. An action HMM gets as many states (at least `states`, at
+  // most max_states) as make its shortest path, every other state, that long; 0 keeps `states`
+  // everywhere. A geometric dwell lets the decoder cut an action to a few frames when its
+  // emissions look like the neighbours' (inserting a bolt against hovering at the tower); the
+  // chain cannot.
+  double duration_floor = 0.0;
+  int max_states = 60;
 };
+
+// States for an action HMM whose segments have these lengths (frames), by the duration floor.
+int states_for_duration_floor(std::vector<Eigen::Index> segment_lengths,
+                              const HmmTrainingOptions& options);
 
 struct HmmTrainingReport {
   int iterations = 0;

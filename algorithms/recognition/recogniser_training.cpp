@@ -101,7 +101,11 @@ CompositeHmm train_composite_hmm(const HandGrammar& grammar,
       const Segment& g = segments[a][k];
       data.push_back(features[g.sequence].middleCols(g.begin, g.length));
     }
-    ActionHmm model_of_unit{grammar.actions[a], train_left_right_hmm(data, options), {}};
+    std::vector<Eigen::Index> lengths;
+    for (const Eigen::MatrixXd& d : data) lengths.push_back(d.cols());
+    HmmTrainingOptions unit_options = options;
+    unit_options.states = states_for_duration_floor(std::move(lengths), options);
+    ActionHmm model_of_unit{grammar.actions[a], train_left_right_hmm(data, unit_options), {}};
     if (units[u].after >= 0) model_of_unit.after = grammar.actions[units[u].after];
     model.actions.push_back(std::move(model_of_unit));
     const bool action_done = u + 1 == total || units[u + 1].action != a;

@@ -115,6 +115,11 @@ int run_evaluate(const Arguments& args) {
       .option("context-min", "N",
               "variant models per predecessor action seen before at least N segments (0: none)",
               "0")
+      .option("duration-floor", "F",
+              "shortest duration of each action as a fraction of its 10th-percentile "
+              "segment (0: off)",
+              "0")
+      .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string())
@@ -127,6 +132,8 @@ int run_evaluate(const Arguments& args) {
   options.states = static_cast<int>(cli.get_int("states", 2, 30));
   options.variance_floor = cli.get_double("variance-floor", 1e-3, 10.0);
   options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
+  options.duration_floor = cli.get_double("duration-floor", 0.0, 1.0);
+  options.max_states = static_cast<int>(cli.get_int("max-states", 2, 200));
   const double latency_s = cli.get_double("latency", 0.0, 10.0);
   const auto subjects = dataset.subjects();
   const int folds =

@@ -27,6 +27,11 @@ int run_train(const Arguments& args) {
       .option("context-min", "N",
               "variant models per predecessor action seen before at least N segments (0: none)",
               "0")
+      .option("duration-floor", "F",
+              "shortest duration of each action as a fraction of its 10th-percentile "
+              "segment (0: off)",
+              "0")
+      .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
       .option("iterations", "N", "most Baum-Welch iterations per action", "25");
   if (!cli.parse(args)) return 0;
@@ -35,6 +40,8 @@ int run_train(const Arguments& args) {
   options.variance_floor = cli.get_double("variance-floor", 1e-3, 10.0);
   options.max_iterations = static_cast<int>(cli.get_int("iterations", 1, 1000));
   options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
+  options.duration_floor = cli.get_double("duration-floor", 0.0, 1.0);
+  options.max_states = static_cast<int>(cli.get_int("max-states", 2, 200));
   const recognition::Grammar grammar = formats::read_grammar(cli.get("grammar"));
   const auto dataset = formats::TrajectoryDataset::open(cli.get("DATASET_DIR"));
   std::vector<recognition::LabelledSequence> sequences;

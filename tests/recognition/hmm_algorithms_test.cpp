@@ -236,4 +236,25 @@ TEST(BaumWelch, SkipsSegmentsShorterThanTheShortestPath) {
   EXPECT_EQ(report.segments_used, 60);
 }
 
+TEST(DurationFloor, ShortestPathIsTheFloorOfTheTenthPercentile) {
+  // Twenty segments of 11..30 frames: the 10th percentile (index 2 of 20 sorted) is 13 frames.
+  std::vector<Eigen::Index> lengths;
+  for (Eigen::Index n = 30; n >= 11; --n) lengths.push_back(n);
+  HmmTrainingOptions options;
+  options.duration_floor = 0.8;  // 10.4 frames: a shortest path of 10 needs 19 states
+  EXPECT_EQ(states_for_duration_floor(lengths, options), 19);
+  EXPECT_EQ(LeftRightHmm{std::vector<GaussianState>(19)}.minimum_length(), 10);
+  options.max_states = 12;
+  EXPECT_EQ(states_for_duration_floor(lengths, options), 12);
+}
+
+TEST(DurationFloor, NeverFewerThanTheDefaultStatesAndOffAtZero) {
+  const std::vector<Eigen::Index> short_segments(10, 4);
+  HmmTrainingOptions options;
+  options.duration_floor = 0.5;
+  EXPECT_EQ(states_for_duration_floor(short_segments, options), 6);
+  options.duration_floor = 0.0;
+  EXPECT_EQ(states_for_duration_floor({100, 200}, options), 6);
+}
+
 }  // namespace
