@@ -48,15 +48,13 @@ LabelledSequence to_labelled(const formats::TrajectorySequence& s) {
   return out;
 }
 
-void expect_no_allocation_after_warm_up(Arithmetic arithmetic) {
+void expect_no_allocation_after_warm_up(Arithmetic arithmetic, HmmTrainingOptions training) {
   std::vector<LabelledSequence> train;
   for (int subject = 1; subject <= 3; ++subject) {
     for (const auto& s : sim::subject_trajectories(subject, 2, kSeed)) {
       train.push_back(to_labelled(s));
     }
   }
-  HmmTrainingOptions training;
-  training.context_min_segments = 2;
   const RecognitionModel model = train_recognition_model(
       test_models::tower_grammar(), default_feature_definition(), layout_zones(), train, training);
   const LabelledSequence test = to_labelled(sim::subject_trajectories(4, 1, kSeed).front());
@@ -95,11 +93,21 @@ void expect_no_allocation_after_warm_up(Arithmetic arithmetic) {
 }
 
 TEST(DecoderAllocation, FixedPointOnlineDecoderAllocatesNothingPerFrame) {
-  expect_no_allocation_after_warm_up(Arithmetic::fixed_point);
+  HmmTrainingOptions training;
+  training.context_min_segments = 2;
+  expect_no_allocation_after_warm_up(Arithmetic::fixed_point, training);
+}
+
+TEST(DecoderAllocation, FixedPointOnlineDecoderWithDurationFloorAllocatesNothingPerFrame) {
+  HmmTrainingOptions training;
+  training.duration_floor = 0.8;
+  expect_no_allocation_after_warm_up(Arithmetic::fixed_point, training);
 }
 
 TEST(DecoderAllocation, FloatOnlineDecoderAllocatesNothingPerFrame) {
-  expect_no_allocation_after_warm_up(Arithmetic::float64);
+  HmmTrainingOptions training;
+  training.context_min_segments = 2;
+  expect_no_allocation_after_warm_up(Arithmetic::float64, training);
 }
 
 }  // namespace

@@ -55,12 +55,18 @@ class SimulatedDecoding : public ::testing::Test {
     variant_model_ = new RecognitionModel(
         train_recognition_model(test_models::tower_grammar(), default_feature_definition(),
                                 layout_zones(), train, with_variants));
+    HmmTrainingOptions with_floor;
+    with_floor.duration_floor = 0.8;
+    floor_model_ = new RecognitionModel(train_recognition_model(test_models::tower_grammar(),
+                                                                default_feature_definition(),
+                                                                layout_zones(), train, with_floor));
     test_ = new std::vector<LabelledSequence>();
     for (const auto& s : sim::subject_trajectories(4, 2, kSeed)) test_->push_back(to_labelled(s));
   }
   static void TearDownTestSuite() {
     delete model_;
     delete variant_model_;
+    delete floor_model_;
     delete test_;
   }
 
@@ -96,11 +102,13 @@ class SimulatedDecoding : public ::testing::Test {
 
   static RecognitionModel* model_;
   static RecognitionModel* variant_model_;
+  static RecognitionModel* floor_model_;
   static std::vector<LabelledSequence>* test_;
 };
 
 RecognitionModel* SimulatedDecoding::model_ = nullptr;
 RecognitionModel* SimulatedDecoding::variant_model_ = nullptr;
+RecognitionModel* SimulatedDecoding::floor_model_ = nullptr;
 std::vector<LabelledSequence>* SimulatedDecoding::test_ = nullptr;
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnline) {
@@ -110,6 +118,11 @@ TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnline) {
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithActionVariants) {
   ASSERT_GT(variant_model_->right.actions.size(), model_->right.actions.size());
   EXPECT_GE(online_agreement(variant_model_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithDurationFloor) {
+  ASSERT_GT(floor_model_->right.state_count(), model_->right.state_count());
+  EXPECT_GE(online_agreement(floor_model_), 0.999);
 }
 
 TEST_F(SimulatedDecoding, FixedPointOfflineAgreesWithFloatOffline) {
