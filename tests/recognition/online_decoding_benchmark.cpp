@@ -17,6 +17,7 @@ using namespace handgrid::recognition;
 struct Fixture {
   std::vector<ZoneBox> zones;
   RecognitionModel model;
+  RecognitionModel floor_model;  // trained with a duration floor
   LabelledSequence sequence;
 };
 
@@ -45,17 +46,22 @@ const Fixture& fixture() {
     }
     x.model = train_recognition_model(test_models::tower_grammar(), default_feature_definition(),
                                       x.zones, train, {});
+    HmmTrainingOptions with_floor;
+    with_floor.duration_floor = 0.8;
+    with_floor.max_states = 36;
+    x.floor_model = train_recognition_model(
+        test_models::tower_grammar(), default_feature_definition(), x.zones, train, with_floor);
     x.sequence = to_labelled(sim::subject_trajectories(4, 1, 5).front());
     return x;
   }();
   return f;
 }
 
-void online_per_frame(benchmark::State& state, Arithmetic arithmetic) {
+void online_per_frame(benchmark::State& state, Arithmetic arithmetic, bool duration_floor = false) {
   const Fixture& f = fixture();
   OnlineDecoderOptions options;
   options.arithmetic = arithmetic;
-  OnlineWorkflowDecoder decoder(f.model, f.zones, options);
+  OnlineWorkflowDecoder decoder(duration_floor ? f.floor_model : f.model, f.zones, options);
   OnlineWorkflowOutput out;
   const std::size_t n = f.sequence.left_m.size();
   std::size_t t = 0;
@@ -76,6 +82,12 @@ void BM_OnlineFrameBothHandsFixedPoint(benchmark::State& state) {
   online_per_frame(state, Arithmetic::fixed_point);
 }
 BENCHMARK(BM_OnlineFrameBothHandsFixedPoint);
+
+// The model of --duration-floor 0.8 --max-states 36: several times the states.
+void BM_OnlineFrameBothHandsFixedPointDurationFloor(benchmark::State& state) {
+  online_per_frame(state, Arithmetic::fixed_point, true);
+}
+BENCHMARK(BM_OnlineFrameBothHandsFixedPointDurationFloor);
 
 void BM_OnlineFrameBothHandsFloat(benchmark::State& state) {
   online_per_frame(state, Arithmetic::float64);
