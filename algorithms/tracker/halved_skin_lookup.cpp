@@ -120,4 +120,34 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
   }
 }
 
+void HalvedSkinLookup::mask_yuv(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const {
+  if (format == ImageFormat::bgr || !has_layout(image, format)) {
+    throw std::invalid_argument("skin lookup: mask_yuv takes a YUYV or I420 image");
+  }
+  const cv::Size picture = picture_size(image, format);
+  mask.create(picture, CV_8U);
+  const SkinCells yuv{yuv_cells_.data(), yuv_colours_.data()};
+  const auto decide = [&](std::uint8_t y, std::uint8_t u, std::uint8_t v) {
+    return skin_of(yuv, colour_cell(y, u, v), y, u, v);
+  };
+  const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
+  const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
+  for (int row = 0; row < picture.height; ++row) {
+    std::uint8_t* out = mask.ptr<std::uint8_t>(row);
+    if (format == ImageFormat::yuyv) {
+      const std::uint8_t* in = image.ptr<std::uint8_t>(row);
+      for (int x = 0; x < picture.width; x += 2, in += 4) {
+        out[x] = decide(in[0], in[1], in[3]);
+        out[x + 1] = decide(in[2], in[1], in[3]);
+      }
+      continue;
+    }
+    const std::uint8_t* y = y_plane + static_cast<std::size_t>(row) * picture.width;
+    const std::uint8_t* u =
+        y_plane + luma + static_cast<std::size_t>(row / 2) * (picture.width / 2);
+    const std::uint8_t* v = u + luma / 4;
+    for (int x = 0; x < picture.width; ++x) out[x] = decide(y[x], u[x / 2], v[x / 2]);
+  }
+}
+
 }  // namespace handgrid::tracker

@@ -24,6 +24,9 @@ class HalvedSkinLookup {
   // CV_8U mask of size picture_size(image, format) / 2; `image` must satisfy has_layout and have
   // even picture sizes. `mask` is reused when it already has the right size and type.
   void mask_half(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const;
+  // The same decision per pixel without halving, for a YUYV or I420 picture that arrives at the
+  // scale level already (an MJPEG frame shrunk while decoding): CV_8U mask of picture_size.
+  void mask_yuv(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const;
 
   // Kind per colour cell (halved_skin_rows.hpp's colour_cell: (b, g, r) and (Y, U, V)).
   const std::vector<std::uint8_t>& bgr_cells() const { return bgr_cells_; }

@@ -57,16 +57,21 @@ HandTracker::HandTracker(const RigCalibration& rig, const TrackerConfig& config,
   likelihood_q16_.reserve(static_cast<std::size_t>(config_.grid.cell_count()));
 }
 
-void HandTracker::segment(const cv::Mat& image, ImageFormat format, std::size_t camera) {
-  // Native formats go straight to the mask in the integer path at level 1; otherwise via BGR.
-  if (format != ImageFormat::bgr &&
-      (!skin_lookup_ || halvings_[camera].size() != 1 || image.rows % 2 != 0)) {
+void HandTracker::segment(const cv::Mat& image, ImageFormat format, int levels,
+                          std::size_t camera) {
+  // Native formats go straight to the mask in the integer path when one halving or none is
+  // left; otherwise via BGR.
+  if (format != ImageFormat::bgr && skin_lookup_ && levels == 0) {
+    halved_skin_lookup_->mask_yuv(image, format, masks_[camera]);
+    return;
+  }
+  if (format != ImageFormat::bgr && (!skin_lookup_ || levels != 1 || image.rows % 2 != 0)) {
     convert_to_bgr(image, format, bgr_[camera]);
-    segment(bgr_[camera], ImageFormat::bgr, camera);
+    segment(bgr_[camera], ImageFormat::bgr, levels, camera);
     return;
   }
   if (!skin_lookup_) {
-    downsample(image, config_.scale_level, scaled_[camera]);
+    downsample(image, levels, scaled_[camera]);
     cv::cvtColor(scaled_[camera], hsv_[camera], cv::COLOR_BGR2HSV);
     skin_.skin_mask_hsv(hsv_[camera], config_.skin_threshold, masks_[camera]);
     return;
@@ -76,14 +81,15 @@ void HandTracker::segment(const cv::Mat& image, ImageFormat format, std::size_t 
   // resize, which gives the same pixels.
   const cv::Mat* level = &image;
   std::vector<cv::Mat>& halvings = halvings_[camera];
-  for (std::size_t k = 0; k < halvings.size(); ++k) {
+  const auto count = static_cast<std::size_t>(levels);
+  for (std::size_t k = 0; k < count; ++k) {
     const cv::Size size = picture_size(*level, format);
     if (size.width % 2 != 0 || size.height % 2 != 0) {
-      downsample(image, config_.scale_level, halvings.back());
-      level = &halvings.back();
+      downsample(image, levels, halvings[count - 1]);
+      level = &halvings[count - 1];
       break;
     }
-    if (k + 1 == halvings.size()) {
+    if (k + 1 == count) {
       halved_skin_lookup_->mask_half(*level, format, masks_[camera]);
       return;
     }
@@ -150,19 +156,36 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& bgr_images, std::in
 
 TrackedHands HandTracker::update(const std::vector<cv::Mat>& images, ImageFormat format,
                                  std::int64_t t_us) {
+  return update(images, std::span<const ImageFormat>(&format, 1), t_us);
+}
+
+TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
+                                 std::span<const ImageFormat> formats, std::int64_t t_us) {
   if (images.size() != rig_.cameras.size()) {
     throw std::invalid_argument("hand tracker: got " + std::to_string(images.size()) +
                                 " images for " + std::to_string(rig_.cameras.size()) + " cameras");
   }
+  if (formats.size() != 1 && formats.size() != images.size()) {
+    throw std::invalid_argument("hand tracker: got " + std::to_string(formats.size()) +
+                                " formats for " + std::to_string(images.size()) + " images");
+  }
   const cv::Size calibrated(rig_.image_width, rig_.image_height);
   for (std::size_t c = 0; c < images.size(); ++c) {
     const cv::Mat& image = images[c];
-    if (!has_layout(image, format) || picture_size(image, format) != calibrated) {
-      throw std::invalid_argument("hand tracker: image of camera " + std::to_string(c) +
-                                  " is not a " + std::to_string(calibrated.width) + "x" +
-                                  std::to_string(calibrated.height) + " image of its format");
+    const ImageFormat format = formats[formats.size() == 1 ? 0 : c];
+    int shrunk = 0;
+    while (shrunk <= config_.scale_level &&
+           picture_size(image, format) != scaled_size(calibrated, shrunk)) {
+      ++shrunk;
     }
-    segment(image, format, c);
+    if (!has_layout(image, format) || shrunk > config_.scale_level) {
+      throw std::invalid_argument(
+          "hand tracker: image of camera " + std::to_string(c) + " is not a " +
+          std::to_string(calibrated.width) + "x" + std::to_string(calibrated.height) +
+          " image of its format, nor that size shrunk by a power of two up to 2^" +
+          std::to_string(config_.scale_level));
+    }
+    segment(image, format, config_.scale_level - shrunk, c);
   }
   if (skin_lookup_) {
     occupancy_q16_.compute(rectangles_, masks_, likelihood_q16_);

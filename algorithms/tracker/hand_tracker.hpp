@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace handgrid::tracker {
@@ -74,6 +75,11 @@ class HandTracker {
   TrackedHands update(const std::vector<cv::Mat>& bgr_images, std::int64_t t_us);
   // The same for images in a camera's native format (all cameras alike).
   TrackedHands update(const std::vector<cv::Mat>& images, ImageFormat format, std::int64_t t_us);
+  // The same with one format per camera (one camera may have fallen back to MJPEG). Any image may
+  // arrive already shrunk by 2^k for k up to the scale level (scaled_size of the calibrated
+  // size): the tracker then skips k halvings, so a camera that shrinks while decoding saves them.
+  TrackedHands update(const std::vector<cv::Mat>& images, std::span<const ImageFormat> formats,
+                      std::int64_t t_us);
 
   // Last frame's grid likelihoods (GridSpec cell order), for the console and annotations.
   const std::vector<float>& cell_likelihood() const { return likelihood_; }
@@ -85,7 +91,8 @@ class HandTracker {
   const TrackerConfig& config() const { return config_; }
 
  private:
-  void segment(const cv::Mat& image, ImageFormat format, std::size_t camera);
+  // `levels`: the halvings still to do, the scale level less those the image arrived with.
+  void segment(const cv::Mat& image, ImageFormat format, int levels, std::size_t camera);
   const std::vector<cv::Mat>& mask_integrals() const;
   void refine(HandObservation& hand, const std::optional<cv::Vec3d>& prediction_m,
               const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m,

@@ -68,8 +68,14 @@ TEST(TrackerEndToEnd, RejectsWrongFrameSet) {
   const RigCalibration rig = test::front_and_side_rig();
   HandTracker tracker(rig, cube_config(), SkinModel::default_model());
   EXPECT_THROW(tracker.update({cv::Mat(480, 640, CV_8UC3)}, 0), std::invalid_argument);
-  EXPECT_THROW(tracker.update({cv::Mat(240, 320, CV_8UC3), cv::Mat(240, 320, CV_8UC3)}, 0),
+  // Neither the calibrated size nor that size shrunk by 2^k for k up to the scale level (1).
+  EXPECT_THROW(tracker.update({cv::Mat(200, 300, CV_8UC3), cv::Mat(200, 300, CV_8UC3)}, 0),
                std::invalid_argument);
+  EXPECT_THROW(tracker.update({cv::Mat(120, 160, CV_8UC3), cv::Mat(120, 160, CV_8UC3)}, 0),
+               std::invalid_argument);
+  EXPECT_NO_THROW(tracker.update({cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(0)),
+                                  cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0))},
+                                 0));
 }
 
 TEST(TrackerEndToEnd, FramePairTimeIsReported) {
