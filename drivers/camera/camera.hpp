@@ -50,6 +50,11 @@ class Camera {
   // A live camera's frames are worth less the older they get, so a slow consumer drops them; a
   // source that only runs when asked (a replay at full speed) must be waited for instead.
   virtual bool is_live() const { return true; }
+  // Asks for frames shrunk by scale_denom (1, 2, 4 or 8) where the back end can shrink without
+  // a full-size decode (MJPEG in the DCT domain); the others keep delivering what they capture,
+  // so a consumer goes by each frame's size. Call from the thread that calls next(); it takes
+  // effect from the next frame.
+  virtual void request_scale(int /*scale_denom*/) {}
   // Safe to call from any thread while another one calls next().
   virtual CameraHealth health() const { return {}; }
 };

@@ -9,19 +9,21 @@ namespace handgrid::drivers {
 FramePairer::FramePairer(std::int64_t tolerance_us, std::size_t depth)
     : tolerance_us_(tolerance_us), depth_(depth) {
   if (depth_ == 0) throw std::invalid_argument("FramePairer depth must be at least 1");
+  for (Side& side : pending_) side.slots.resize(depth_);
 }
 
 void FramePairer::push(std::size_t camera, CameraFrame frame) {
   auto& side = pending_.at(camera);
-  if (side.size() >= depth_) {
+  if (side.count >= depth_) {
     side.pop_front();
     ++counters_.overflow_dropped;
   }
-  side.push_back(std::move(frame));
+  side.slots[(side.head + side.count) % depth_] = std::move(frame);
+  ++side.count;
 }
 
 std::optional<FramePair> FramePairer::pop() {
-  while (!pending_[0].empty() && !pending_[1].empty()) {
+  while (pending_[0].count > 0 && pending_[1].count > 0) {
     CameraFrame& a = pending_[0].front();
     CameraFrame& b = pending_[1].front();
     const std::int64_t gap_us = a.t_us - b.t_us;

@@ -1,13 +1,14 @@
 // Pairs frames of two cameras by capture time. Bounded: each side holds at most `depth` frames,
-// so a camera that runs ahead or stops costs dropped frames, never memory.
+// so a camera that runs ahead or stops costs dropped frames, never memory; its slots are
+// allocated once, so pairing allocates nothing per frame.
 #pragma once
 
 #include "drivers/camera/camera.hpp"
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <optional>
+#include <vector>
 
 namespace handgrid::drivers {
 
@@ -32,12 +33,24 @@ class FramePairer {
   // The oldest pair that can be formed, or nothing yet.
   std::optional<FramePair> pop();
   const PairingCounters& counters() const { return counters_; }
-  std::size_t pending(std::size_t camera) const { return pending_.at(camera).size(); }
+  std::size_t pending(std::size_t camera) const { return pending_.at(camera).count; }
 
  private:
+  // Up to `depth` frames, oldest at `head`.
+  struct Side {
+    std::vector<CameraFrame> slots;
+    std::size_t head = 0;
+    std::size_t count = 0;
+    CameraFrame& front() { return slots[head]; }
+    void pop_front() {
+      head = (head + 1) % slots.size();
+      --count;
+    }
+  };
+
   std::int64_t tolerance_us_;
   std::size_t depth_;
-  std::array<std::deque<CameraFrame>, 2> pending_;
+  std::array<Side, 2> pending_;
   PairingCounters counters_;
 };
 

@@ -1,7 +1,15 @@
 // Replay back end: paces recorded frames on the steady clock and loops with continuous time.
 #include "drivers/camera/replay/replay_camera.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -23,6 +31,50 @@ ReplayCamera::ReplayCamera(std::shared_ptr<const formats::RecordingReader> recor
   if (recording_->frames().empty()) {
     throw std::invalid_argument("recording " + recording_->dir().string() + " has no frames");
   }
+  if (!options_.native) return;
+  std::uintmax_t largest = 0;
+  for (const formats::FrameStamp& stamp : recording_->frames()) {
+    const std::filesystem::path path = recording_->image_path(camera_index_, stamp.frame);
+    largest = std::max(largest, std::filesystem::file_size(path));
+    files_.push_back({path.string(), path.extension() == ".jpg"});
+  }
+  bytes_.resize(static_cast<std::size_t>(largest));
+}
+
+void ReplayCamera::request_scale(int scale_denom) {
+  if (scale_denom == 1 || scale_denom == 2 || scale_denom == 4 || scale_denom == 8) {
+    scale_denom_ = scale_denom;
+  }
+}
+
+void ReplayCamera::read_native(const ImageFile& file, CameraFrame& out) {
+  // POSIX reads into the one buffer: an ifstream would allocate its own for every frame.
+  const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    throw std::runtime_error(file.path + ": cannot be opened: " + std::strerror(errno) +
+                             " (was the recording changed while it plays?)");
+  }
+  std::size_t size = 0;
+  while (size < bytes_.size()) {
+    const ssize_t n = ::read(fd, bytes_.data() + size, bytes_.size() - size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    size += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (file.jpeg) {
+    decoder_.decode(bytes_.data(), size, PixelFormat::yuv420, scale_denom_, out.image);
+    out.format = PixelFormat::yuv420;
+    return;
+  }
+  cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8U, bytes_.data()), cv::IMREAD_COLOR,
+               &out.image);
+  if (out.image.cols != recording_->info().width || out.image.rows != recording_->info().height) {
+    throw std::runtime_error(file.path + ": cannot be decoded as a " +
+                             std::to_string(recording_->info().width) + "x" +
+                             std::to_string(recording_->info().height) + " image");
+  }
+  out.format = PixelFormat::bgr24;
 }
 
 std::string ReplayCamera::name() const {
@@ -55,8 +107,12 @@ CaptureStatus ReplayCamera::next(CameraFrame& out, std::chrono::milliseconds tim
     }
     std::this_thread::sleep_until(due);
   }
-  out.image = recording_->read_image(camera_index_, stamp.frame);
-  out.format = PixelFormat::bgr24;
+  if (options_.native) {
+    read_native(files_[position_], out);
+  } else {
+    out.image = recording_->read_image(camera_index_, stamp.frame);
+    out.format = PixelFormat::bgr24;
+  }
   out.t_us = t_us;
   out.sequence = sequence_++;
   ++position_;

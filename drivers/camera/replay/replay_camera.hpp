@@ -2,16 +2,23 @@
 #pragma once
 
 #include "drivers/camera/camera.hpp"
+#include "drivers/camera/mjpeg/mjpeg_decoder.hpp"
 #include "formats/recording.hpp"
 
 #include <chrono>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace handgrid::drivers {
 
 struct ReplayOptions {
   bool loop = true;            // restart at the first frame after the last
   bool recorded_speed = true;  // false: deliver frames as fast as the reader asks for them
+  // Deliver what the recording holds without converting it: a JPEG frame decoded straight into
+  // I420 (shrunk while decoding when request_scale asks), a PNG frame as its BGR; read into
+  // buffers reused frame after frame. False: every frame as full-size BGR.
+  bool native = false;
 };
 
 // Cameras of one recording share a start instant so that their paced frames stay paired.
@@ -34,8 +41,15 @@ class ReplayCamera : public Camera {
   void stop() override;
   CaptureStatus next(CameraFrame& out, std::chrono::milliseconds timeout) override;
   bool is_live() const override { return options_.recorded_speed; }
+  void request_scale(int scale_denom) override;
 
  private:
+  struct ImageFile {
+    std::string path;
+    bool jpeg = false;
+  };
+  void read_native(const ImageFile& file, CameraFrame& out);
+
   std::shared_ptr<const formats::RecordingReader> recording_;
   std::size_t camera_index_;
   ReplayOptions options_;
@@ -44,6 +58,12 @@ class ReplayCamera : public Camera {
   std::int64_t loop_offset_us_ = 0;  // added to t_us on every pass after the first
   std::int64_t sequence_ = 0;
   bool running_ = false;
+  // Native delivery: every frame's image file, a byte buffer as large as the largest, and the
+  // JPEG decoder with the scale it was asked for.
+  std::vector<ImageFile> files_;
+  std::vector<unsigned char> bytes_;
+  MjpegDecoder decoder_;
+  int scale_denom_ = 1;
 };
 
 }  // namespace handgrid::drivers

@@ -43,6 +43,7 @@ std::string v4l2_config_problem(const V4l2CameraConfig& config) {
   std::vector<CaptureMode> modes = config.fallbacks;
   modes.push_back(config.mode);
   for (const CaptureMode& mode : modes) {
+    if (config.native) break;
     if (mode.format == CaptureFormat::mjpeg && config.output == PixelFormat::yuyv) {
       return capture_mode_text(mode) + " cannot be delivered as YUYV (use bgr24 or yuv420)";
     }
@@ -55,7 +56,7 @@ std::string v4l2_config_problem(const V4l2CameraConfig& config) {
 }
 
 V4l2Camera::V4l2Camera(V4l2CameraConfig config, CameraLog log)
-    : config_(std::move(config)), log_(std::move(log)) {
+    : config_(std::move(config)), log_(std::move(log)), native_scale_denom_(config_.scale_denom) {
   if (const auto problem = v4l2_config_problem(config_); !problem.empty()) {
     throw std::invalid_argument("V4L2 camera " + config_.device.string() + ": " + problem);
   }
@@ -84,6 +85,12 @@ CameraHealth V4l2Camera::health() const {
 }
 
 std::optional<CaptureMode> V4l2Camera::streaming_mode() const { return streaming_mode_; }
+
+void V4l2Camera::request_scale(int scale_denom) {
+  if (scale_denom == 1 || scale_denom == 2 || scale_denom == 4 || scale_denom == 8) {
+    native_scale_denom_ = scale_denom;
+  }
+}
 
 bool V4l2Camera::try_mode(const CaptureMode& mode, std::string& why_not) {
   const std::uint32_t fourcc = fourcc_of(mode.format);
@@ -175,13 +182,19 @@ void V4l2Camera::mark_lost(const std::string& reason) {
 
 void V4l2Camera::convert(const DequeuedBuffer& buffer, CameraFrame& out) {
   const int w = static_cast<int>(pix_.width), h = static_cast<int>(pix_.height);
+  if (config_.native && streaming_mode_->format == CaptureFormat::mjpeg) {
+    decoder_.decode(buffer.data, buffer.bytes_used, PixelFormat::yuv420, native_scale_denom_,
+                    out.image);
+    out.format = PixelFormat::yuv420;
+    return;
+  }
   if (streaming_mode_->format == CaptureFormat::mjpeg) {
     decoder_.decode(buffer.data, buffer.bytes_used, config_.output, config_.scale_denom, out.image);
     out.format = config_.output;
     return;
   }
   const cv::Mat yuyv(h, w, CV_8UC2, const_cast<unsigned char*>(buffer.data), pix_.bytesperline);
-  if (config_.output == PixelFormat::yuyv) {
+  if (config_.native || config_.output == PixelFormat::yuyv) {
     yuyv.copyTo(out.image);
     out.format = PixelFormat::yuyv;
     return;

@@ -26,6 +26,9 @@ struct V4l2CameraConfig {
   // Tried in order when `mode` cannot stream (no USB bandwidth) or is not offered.
   std::vector<CaptureMode> fallbacks;
   PixelFormat output = PixelFormat::bgr24;
+  // Deliver what costs least instead of `output`: YUYV frames as captured, MJPEG frames decoded
+  // straight into I420 at the scale request_scale() asked for (scale_denom until then).
+  bool native = false;
   // Frames are delivered at 1/scale_denom of the captured size (1, 2, 4 or 8); MJPEG frames
   // shrink while they are decoded.
   int scale_denom = 1;
@@ -54,6 +57,7 @@ class V4l2Camera : public Camera {
   void stop() override;
   CaptureStatus next(CameraFrame& out, std::chrono::milliseconds timeout) override;
   CameraHealth health() const override;
+  void request_scale(int scale_denom) override;
   // The mode streaming now, or nothing.
   std::optional<CaptureMode> streaming_mode() const;
 
@@ -71,6 +75,7 @@ class V4l2Camera : public Camera {
   std::unique_ptr<V4l2Device> device_;
   MjpegDecoder decoder_;
   cv::Mat scratch_;
+  int native_scale_denom_;  // native MJPEG decoding's scale, from request_scale()
   std::optional<CaptureMode> streaming_mode_;
   v4l2_pix_format pix_{};
   std::chrono::steady_clock::time_point streaming_since_, last_frame_at_;
