@@ -7,6 +7,7 @@
 #include "formats/calibration_file.hpp"
 #include "formats/model_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -70,6 +71,7 @@ struct CameraSetup {
   std::vector<std::unique_ptr<drivers::Camera>> cameras;
   RigCalibration calibration;
   std::string description;
+  int fps = 30;  // nominal frame-pair rate, for recordings
 };
 
 // The two USB cameras and their calibration, whose image size must be the one they stream.
@@ -102,12 +104,16 @@ CameraSetup v4l2_setup(const DaemonConfig& config) {
           std::to_string(setup.calibration.image_width) + "x" +
           std::to_string(setup.calibration.image_height) + " of " + calibration_file.string());
     }
-    setup.cameras.push_back(std::make_unique<drivers::V4l2Camera>(camera));
+    // The tracker takes YUYV as captured and MJPEG decoded to I420 at its scale level.
+    drivers::V4l2CameraConfig native = camera;
+    native.native = true;
+    setup.cameras.push_back(std::make_unique<drivers::V4l2Camera>(native));
     description << (i ? ", " : " ") << camera.device.string() << " ("
                 << drivers::capture_mode_text(camera.mode) << ")";
   }
   description << ", calibration " << calibration_file.string();
   setup.description = description.str();
+  setup.fps = static_cast<int>(std::lround(config.v4l2_cameras[0].mode.fps));
   return setup;
 }
 
@@ -121,14 +127,14 @@ CameraSetup replay_setup(const DaemonConfig& config) {
   std::vector<std::unique_ptr<drivers::Camera>> cameras;
   for (std::size_t i = 0; i < recording->info().cameras.size(); ++i) {
     cameras.push_back(std::make_unique<drivers::ReplayCamera>(
-        recording, i, drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed},
-        clock));
+        recording, i,
+        drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed, true}, clock));
   }
   std::ostringstream description;
   description << "replay of " << recording_dir.string() << " (" << recording->frames().size()
               << " frame pairs at " << recording->info().fps << " fps"
               << (config.replay_loop ? ", looping" : "") << ")";
-  return {std::move(cameras), recording->calibration(), description.str()};
+  return {std::move(cameras), recording->calibration(), description.str(), recording->info().fps};
 }
 
 }  // namespace
@@ -147,9 +153,16 @@ RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions&
   description << "; " << recognition_description;
   RunningPipeline running;
   running.recognising = recognition.model != nullptr;
+  RecordingOptions recording;
+  recording.directory = config.recording_directory;
+  recording.max_bytes = config.recording_max_bytes;
+  recording.min_free_bytes = config.recording_min_free_bytes;
+  recording.encoding =
+      config.recording_png ? formats::ImageEncoding::png : formats::ImageEncoding::jpeg;
+  auto recorder = std::make_unique<FieldRecorder>(recording, cameras.calibration, cameras.fps);
   running.pipeline = std::make_unique<TrackingPipeline>(
       std::move(cameras.cameras), cameras.calibration, tracker_config_from(config),
-      pipeline_options, std::move(recognition));
+      pipeline_options, std::move(recognition), std::move(recorder));
   running.description = description.str();
   return running;
 }

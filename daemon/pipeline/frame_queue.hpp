@@ -1,15 +1,16 @@
 // A bounded hand-off between a producer thread and the tracking loop. For live cameras the
 // oldest entry goes when it is full: the newest frame is the one worth having, and a slow
 // consumer must never make a capture thread wait. A source that is not live (a replay at full
-// speed) waits instead, so that no recorded frame is lost.
+// speed) waits instead, so that no recorded frame is lost. Its slots are allocated once: pushing
+// and popping move entries in and out and never allocate.
 #pragma once
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 namespace handgrid::daemon {
 
@@ -18,35 +19,48 @@ enum class WhenFull { drop_oldest, wait };
 template <typename T>
 class FrameQueue {
  public:
-  explicit FrameQueue(std::size_t capacity) : capacity_(capacity) {}
+  explicit FrameQueue(std::size_t capacity) : slots_(capacity) {}
 
-  // Returns false only when the queue was closed while a waiting push was blocked.
-  bool push(T value, WhenFull when_full) {
+  // Moves `value` in. When a full queue drops its oldest entry, that entry is moved out into
+  // `value`, so that the producer can reuse its buffers. Returns false only when the queue was
+  // closed while a waiting push was blocked.
+  bool push(T& value, WhenFull when_full) {
     {
       std::unique_lock lock(mutex_);
       if (when_full == WhenFull::wait) {
-        space_.wait(lock, [&] { return items_.size() < capacity_ || closed_; });
+        space_.wait(lock, [&] { return count_ < slots_.size() || closed_; });
         if (closed_) return false;
-      } else if (items_.size() >= capacity_) {
-        items_.pop_front();
+      }
+      T dropped;
+      if (count_ == slots_.size()) {
+        dropped = std::move(slots_[head_]);
+        head_ = (head_ + 1) % slots_.size();
+        --count_;
         ++dropped_;
       }
-      items_.push_back(std::move(value));
+      slots_[(head_ + count_) % slots_.size()] = std::move(value);
+      ++count_;
+      value = std::move(dropped);
     }
     ready_.notify_one();
     return true;
+  }
+  bool push(T&& value, WhenFull when_full) {
+    T moved = std::move(value);
+    return push(moved, when_full);
   }
 
   std::optional<T> pop_for(std::chrono::milliseconds timeout) {
     std::optional<T> value;
     {
       std::unique_lock lock(mutex_);
-      if (!ready_.wait_for(lock, timeout, [&] { return !items_.empty() || closed_; })) {
+      if (!ready_.wait_for(lock, timeout, [&] { return count_ > 0 || closed_; })) {
         return std::nullopt;
       }
-      if (items_.empty()) return std::nullopt;
-      value = std::move(items_.front());
-      items_.pop_front();
+      if (count_ == 0) return std::nullopt;
+      value = std::move(slots_[head_]);
+      head_ = (head_ + 1) % slots_.size();
+      --count_;
     }
     space_.notify_one();
     return value;
@@ -68,11 +82,12 @@ class FrameQueue {
   }
 
  private:
-  const std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::condition_variable space_;
-  std::deque<T> items_;
+  std::vector<T> slots_;  // a ring: count_ entries from head_
+  std::size_t head_ = 0;
+  std::size_t count_ = 0;
   std::uint64_t dropped_ = 0;
   bool closed_ = false;
 };

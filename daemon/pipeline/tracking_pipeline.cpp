@@ -4,6 +4,7 @@
 #include "drivers/camera/frame_pairer.hpp"
 #include "drivers/camera/reopen_backoff.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -13,6 +14,8 @@ namespace {
 // Two frames per camera in flight are enough to pair across small timing differences; more would
 // only add latency.
 constexpr std::size_t kFramesInFlight = 2;
+// Frames of one camera that can be anywhere at once: queued, held by the pairer, being tracked.
+constexpr std::size_t kRecycledFrames = 8;
 constexpr auto kPollTimeout = std::chrono::milliseconds(100);
 
 void take_decisions(const recognition::OnlineDecoding& decoded, HandRecognition& out) {
@@ -37,22 +40,45 @@ void copy_hand(const tracker::HandEstimate& hand, HandSnapshot& out) {
   }
 }
 
+tracker::ImageFormat tracker_format(drivers::PixelFormat format) {
+  switch (format) {
+    case drivers::PixelFormat::bgr24:
+      return tracker::ImageFormat::bgr;
+    case drivers::PixelFormat::yuyv:
+      return tracker::ImageFormat::yuyv;
+    case drivers::PixelFormat::yuv420:
+      return tracker::ImageFormat::i420;
+  }
+  return tracker::ImageFormat::bgr;
+}
+
 }  // namespace
 
 TrackingPipeline::TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras,
                                    const RigCalibration& rig,
                                    const tracker::TrackerConfig& tracker_config,
-                                   PipelineOptions options, RecognitionSetup recognition)
+                                   PipelineOptions options, RecognitionSetup recognition,
+                                   std::unique_ptr<FieldRecorder> recorder)
     : cameras_(std::move(cameras)),
       tracker_(rig, tracker_config, tracker::SkinModel::default_model()),
       options_(options),
-      recognition_(std::move(recognition)) {
+      recognition_(std::move(recognition)),
+      tracker_scale_denom_(1 << std::clamp(tracker_config.scale_level, 0, 3)),
+      recorder_(std::move(recorder)) {
   if (recognition_.model) {
     decoder_ = std::make_unique<recognition::OnlineWorkflowDecoder>(
         *recognition_.model, recognition_.zones, recognition_.options);
+    // A push decides at most the frames of the decoder's latency at once; room for them now
+    // keeps the frame loop from growing these vectors later.
+    const auto decided = static_cast<std::size_t>(decoder_->latency_frames()) + 1;
+    for (auto* decoding : {&decoded_.left, &decoded_.right}) {
+      decoding->frames.reserve(decided);
+      decoding->steps.reserve(decided);
+    }
   }
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     queues_.push_back(std::make_unique<FrameQueue<QueuedFrame>>(kFramesInFlight));
+    recycled_.push_back(std::make_unique<FrameQueue<drivers::CameraFrame>>(kRecycledFrames));
   }
 }
 
@@ -97,7 +123,15 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
   drivers::ReopenBackoff backoff;
   bool lost = false;
   drivers::CameraFrame frame;
+  int scale_denom = 0;
   while (!stopping_) {
+    const int wanted = recorder_ && recorder_->wants_full_size() ? 1 : tracker_scale_denom_;
+    if (wanted != scale_denom) camera.request_scale(scale_denom = wanted);
+    if (frame.image.empty()) {
+      if (auto reused = recycled_[camera_index]->pop_for(std::chrono::milliseconds(0))) {
+        frame = std::move(*reused);
+      }
+    }
     const auto status = camera.next(frame, kPollTimeout);
     if (status == drivers::CaptureStatus::frame) {
       if (lost) {
@@ -106,8 +140,10 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
         lost = false;
         backoff.reset();
       }
-      if (!queues_[camera_index]->push({std::move(frame), false}, when_full)) return;
-      frame = {};
+      // A frame the full queue dropped comes back in `queued`, to be decoded into again.
+      QueuedFrame queued{std::move(frame), false};
+      if (!queues_[camera_index]->push(queued, when_full)) return;
+      frame = std::move(queued.frame);
     } else if (status == drivers::CaptureStatus::finished) {
       queues_[camera_index]->push({{}, true}, WhenFull::wait);
       return;
@@ -145,6 +181,7 @@ void TrackingPipeline::recognise(const tracker::TrackedHands& hands, PipelineSna
 void TrackingPipeline::tracking_loop() {
   drivers::FramePairer pairer(options_.pairing_tolerance_us);
   std::vector<cv::Mat> images(cameras_.size());
+  std::vector<tracker::ImageFormat> formats(cameras_.size());
   std::uint64_t pairs = 0;
   double fps = 0, track_us = 0;
   auto last_pair_time = std::chrono::steady_clock::now();
@@ -163,10 +200,18 @@ void TrackingPipeline::tracking_loop() {
       pairer.push(camera, std::move(queued->frame));
     }
     while (auto pair = pairer.pop()) {
-      for (std::size_t i = 0; i < images.size(); ++i) images[i] = pair->frames[i].image;
+      for (std::size_t i = 0; i < images.size(); ++i) {
+        images[i] = pair->frames[i].image;
+        formats[i] = tracker_format(pair->frames[i].format);
+      }
       const auto begin = std::chrono::steady_clock::now();
-      const tracker::TrackedHands hands = tracker_.update(images, pair->t_us);
+      const tracker::TrackedHands hands = tracker_.update(images, formats, pair->t_us);
       const auto end = std::chrono::steady_clock::now();
+      if (recorder_) recorder_->offer(pair->t_us, pair->frames[0], pair->frames[1]);
+      for (std::size_t i = 0; i < images.size(); ++i) {
+        images[i].release();
+        recycled_[i]->push(pair->frames[i], WhenFull::drop_oldest);
+      }
 
       // Exponential smoothing over about 30 pairs keeps the console figures steady.
       const double alpha = pairs == 0 ? 1.0 : 1.0 / 30.0;

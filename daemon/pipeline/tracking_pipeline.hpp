@@ -8,6 +8,7 @@
 #include "daemon/pipeline/frame_queue.hpp"
 #include "daemon/pipeline/pipeline_snapshot.hpp"
 #include "daemon/pipeline/snapshot_buffer.hpp"
+#include "daemon/recording/field_recorder.hpp"
 #include "drivers/camera/camera.hpp"
 
 #include <atomic>
@@ -34,7 +35,8 @@ class TrackingPipeline {
  public:
   TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras, const RigCalibration& rig,
                    const tracker::TrackerConfig& tracker_config, PipelineOptions options,
-                   RecognitionSetup recognition = {});
+                   RecognitionSetup recognition = {},
+                   std::unique_ptr<FieldRecorder> recorder = nullptr);
   ~TrackingPipeline();
   TrackingPipeline(const TrackingPipeline&) = delete;
   TrackingPipeline& operator=(const TrackingPipeline&) = delete;
@@ -47,6 +49,8 @@ class TrackingPipeline {
   const PipelineSnapshot& snapshot() { return snapshots_.latest(); }
   // Each camera's state (streaming, lost, reopening), frames and drops; any thread.
   std::vector<drivers::CameraHealth> camera_health() const;
+  // The field recorder the console starts and stops; null when the pipeline has none.
+  FieldRecorder* recorder() { return recorder_.get(); }
 
  private:
   struct QueuedFrame {
@@ -68,6 +72,13 @@ class TrackingPipeline {
   HandRecognition recognised_[2];              // left, right: what the decoder last decided
   // One queue per camera, so that one camera running ahead can never crowd out the other's frames.
   std::vector<std::unique_ptr<FrameQueue<QueuedFrame>>> queues_;
+  // Per camera, the frames the tracking loop is done with, whose buffers the capture thread
+  // decodes into again: the data path allocates no images in steady state.
+  std::vector<std::unique_ptr<FrameQueue<drivers::CameraFrame>>> recycled_;
+  // The scale the cameras are asked to shrink by: the tracker's scale-space level, as far as
+  // MJPEG decoding goes (1/8), and 1 while recording.
+  int tracker_scale_denom_ = 1;
+  std::unique_ptr<FieldRecorder> recorder_;
   SnapshotBuffer<PipelineSnapshot> snapshots_;
   std::atomic<bool> stopping_{false};
   std::atomic<bool> finished_{false};

@@ -1,0 +1,68 @@
+// The daemon's whole frame path allocates nothing per frame pair once warmed up: capture from the
+// replay (JPEG read and decoded into I420), the queues, pairing, tracking, recognition and the
+// snapshot. Every global operator new of this test binary is counted, in every thread.
+#include "daemon/daemon_setup.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <thread>
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace handgrid::daemon {
+namespace {
+
+const std::filesystem::path kShare = HANDGRID_BUILD_DIR "/share/handgrid";
+
+// Polls the snapshot (the daemon's main thread does the same) until `pairs` have been tracked.
+bool wait_for_pairs(TrackingPipeline& pipeline, std::uint64_t pairs) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  while (pipeline.snapshot().pairs_processed < pairs) {
+    if (std::chrono::steady_clock::now() > deadline || pipeline.finished()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+TEST(PipelineAllocation, NoHeapAllocationPerFramePairInSteadyState) {
+  DaemonConfig config;
+  config.replay_recording = kShare / "recordings/sim-default";
+  config.replay_recorded_speed = false;  // every recorded frame, as fast as the loop takes them
+  config.replay_loop = true;
+  config.recognition_model = kShare / "tower-task.model.yaml";
+  RunningPipeline running = make_pipeline(config, {});
+  ASSERT_TRUE(running.recognising) << running.description;
+  TrackingPipeline& pipeline = *running.pipeline;
+  pipeline.start();
+  // Warm-up: the frame buffers in circulation, the tracker's and the decoder's scratch.
+  ASSERT_TRUE(wait_for_pairs(pipeline, 240));
+  const long before = allocations.load();
+  const std::uint64_t first = pipeline.snapshot().pairs_processed;
+  // 300 more pairs: five seconds of the recording.
+  const bool reached = wait_for_pairs(pipeline, first + 300);
+  const long during = allocations.load() - before;
+  const PipelineSnapshot last = pipeline.snapshot();
+  pipeline.stop();
+  ASSERT_TRUE(reached);
+  ASSERT_GT(before, 0) << "the counting operator new is not in use";
+  EXPECT_EQ(during, 0) << "over " << last.pairs_processed - first << " frame pairs";
+  EXPECT_TRUE(last.left.valid || last.right.valid);
+  EXPECT_EQ(last.capture_dropped, 0u);
+  EXPECT_EQ(last.unpaired_dropped, 0u);
+}
+
+}  // namespace
+}  // namespace handgrid::daemon
