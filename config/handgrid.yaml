@@ -149,6 +149,18 @@ outputs:
     slow_blink_ms: 1000
     fast_blink_ms: 250
 
+recording:
+  # Field recordings of both cameras, started and stopped on the console (`record start|stop`,
+  # after `unlock`): each a handgrid-recording/1 folder rec-<UTC time> in `directory` that
+  # `handgrid track` and the replay read (docs/cameras.md). Empty: no recording. The service can
+  # write below /var/lib/handgrid only.
+  directory: ""
+  # A recording stops before its images exceed max_bytes, and before the filesystem has less
+  # than min_free_bytes free, so that it never fills the disk.
+  max_bytes: 4294967296
+  min_free_bytes: 1073741824
+  encoding: jpeg
+
 console:
   # The diagnostics console (type `help`): a UART such as /dev/ttyAMA0 (Raspberry Pi), /dev/ttyS0
   # or a USB gadget port /dev/ttyGS0; `stdin` for this terminal; empty for none. 8N1.

@@ -5,11 +5,13 @@ add_library(handgrid_daemon
   console/console_session.cpp
   console/daemon_console.cpp
   console/line_editor.cpp
+  console/record_command.cpp
   daemon_setup.cpp
   health/health_monitor.cpp
   outputs/appliance_state_builder.cpp
   outputs/outputs_runner.cpp
   pipeline/tracking_pipeline.cpp
+  recording/field_recorder.cpp
   systemd/service_notifier.cpp
 )
 handgrid_target_defaults(handgrid_daemon)

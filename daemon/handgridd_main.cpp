@@ -3,6 +3,7 @@
 #include "base/command_line.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/console/daemon_console.hpp"
+#include "daemon/console/record_command.hpp"
 #include "daemon/daemon_setup.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
 #include "daemon/pipeline/tracking_pipeline.hpp"
@@ -101,6 +102,7 @@ int run(const std::vector<std::string>& args) {
   handgrid::daemon::OutputsRunner outputs(config, pipeline.recognising);
   outputs.start();
   handgrid::daemon::DaemonConsole console(config, outputs);
+  console.add_command(handgrid::daemon::record_command(*pipeline.pipeline->recorder()));
   console.start();
   pipeline.pipeline->start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units

@@ -581,6 +581,52 @@ const std::vector<KeySpec>& declared_keys() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.console_pin = n.as<std::string>();
        }},
+      {"recording.directory",
+       KeyType::path,
+       "",
+       0,
+       0,
+       {},
+       "Folder for field recordings (`record start` on the console), relative to this file; "
+       "each recording is a new handgrid-recording/1 folder rec-<UTC time> in it. Empty: "
+       "recording is off. The service may write only below /var/lib/handgrid.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path& base) {
+         const auto text = n.as<std::string>();
+         c.recording_directory = text.empty() ? std::filesystem::path() : base / text;
+       }},
+      {"recording.max_bytes",
+       KeyType::integer,
+       "4294967296",
+       1e6,
+       1e15,
+       {},
+       "A recording stops before its images would exceed this many bytes (4 GiB: about 6 "
+       "minutes of two 640x480 JPEG streams at 30 fps).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.recording_max_bytes = n.as<std::uint64_t>();
+       }},
+      {"recording.min_free_bytes",
+       KeyType::integer,
+       "1073741824",
+       0,
+       1e15,
+       {},
+       "Free space a recording always leaves on its filesystem (statvfs, checked before every "
+       "frame pair): recording never fills the disk.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.recording_min_free_bytes = n.as<std::uint64_t>();
+       }},
+      {"recording.encoding",
+       KeyType::choice,
+       "jpeg",
+       0,
+       0,
+       {"jpeg", "png"},
+       "Image files of a recording: `jpeg` (quality 92, about a tenth of the size) or lossless "
+       "`png`.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.recording_png = n.as<std::string>() == "png";
+       }},
       {"outputs.lights.enabled",
        KeyType::boolean,
        "false",

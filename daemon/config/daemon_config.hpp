@@ -85,6 +85,12 @@ struct DaemonConfig {
   std::string lights_chip = "handgrid-sim";
   bool lights_active_low = false;
 
+  // recording: field recordings of both cameras, started from the console (`record start`).
+  std::filesystem::path recording_directory;  // empty: recording is not possible
+  std::uint64_t recording_max_bytes = 4ull << 30;
+  std::uint64_t recording_min_free_bytes = 1ull << 30;
+  bool recording_png = false;  // lossless PNG instead of JPEG
+
   // console: the serial diagnostics console.
   std::string console_device;  // empty: none; "stdin": the daemon's own terminal
   int console_baud = 115200;

@@ -32,6 +32,8 @@ class DaemonConsole {
   // or that hangs up (a cable pulled) is retried every two seconds, never stopping the daemon.
   void start();
   void stop();
+  // Adds a command of another part of the daemon (e.g. `record`); before start() only.
+  void add_command(ConsoleCommand command) { interpreter_.add(std::move(command)); }
 
  private:
   void run();
