@@ -19,8 +19,10 @@ handgrid_target_defaults(handgrid_drivers)
 target_link_libraries(handgrid_drivers PUBLIC handgrid_formats opencv_core Threads::Threads
                       PRIVATE opencv_imgproc PkgConfig::LIBJPEG)
 
-# The libcamera back end, optional: Debian 12's libcamera (0.0.3) is older than a Pi's own.
-option(HANDGRID_LIBCAMERA "Build the libcamera camera back end (libcamera-dev)" OFF)
+# The libcamera back end, built whenever pkg-config finds libcamera (-DHANDGRID_LIBCAMERA=OFF
+# leaves it out): Debian 12's libcamera (0.0.3) is older than a Pi's own.
+pkg_check_modules(LIBCAMERA QUIET IMPORTED_TARGET libcamera)
+option(HANDGRID_LIBCAMERA "Build the libcamera camera back end (libcamera-dev)" ${LIBCAMERA_FOUND})
 if(HANDGRID_LIBCAMERA)
   pkg_check_modules(LIBCAMERA REQUIRED IMPORTED_TARGET libcamera)
   target_sources(handgrid_drivers PRIVATE camera/libcamera/libcamera_camera.cpp)

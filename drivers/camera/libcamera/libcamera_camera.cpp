@@ -110,8 +110,14 @@ void LibcameraCamera::start() {
   session->camera = config_.id.empty()
                         ? (config_.index < cameras.size() ? cameras[config_.index] : nullptr)
                         : session->manager->get(config_.id);
-  if (!session->camera)
-    return fail("no such camera (libcamera lists " + std::to_string(cameras.size()) + ")");
+  if (!session->camera) {
+    std::string found;
+    for (const auto& camera : cameras) found += (found.empty() ? "" : ", ") + camera->id();
+    return fail("libcamera has no such camera; it found " +
+                (found.empty() ? std::string("none (is the camera connected, and does libcamera "
+                                             "have a pipeline handler for it?)")
+                               : found));
+  }
   if (session->camera->acquire() != 0) {
     session->camera.reset();
     return fail("busy: another program holds it");
