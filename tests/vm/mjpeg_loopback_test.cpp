@@ -114,5 +114,76 @@ TEST(MjpegLoopback, FramesDecodeAsOpenCvDecodesThemInOrderAndAStallIsALoss) {
   EXPECT_FALSE(feeder.failed());
 }
 
+// The daemon's way: native delivery, MJPEG decoded straight into I420 at the scale the camera
+// was asked for (the tracker's level), then at full size (while recording).
+TEST(MjpegLoopback, NativeFramesAreI420DecodedAtTheRequestedScale) {
+  EncodedFrames jpegs;
+  for (int k = 0; k < kFrames; ++k) {
+    jpegs.emplace_back();
+    cv::imencode(".jpg", synthetic_frame(k), jpegs.back(), {cv::IMWRITE_JPEG_QUALITY, 80});
+  }
+  const std::string node = video_node_of_card("handgrid-mjpeg");
+  ASSERT_FALSE(node.empty()) << "no loopback camera handgrid-mjpeg (devices.sh)";
+  UniqueFd output(::open(node.c_str(), O_RDWR));
+  ASSERT_TRUE(output.valid()) << node << ": " << std::strerror(errno);
+  v4l2_format fmt{};
+  fmt.type = V4L2_BUF_TYPE_VIDEO_OUTPUT;
+  fmt.fmt.pix.width = kWidth;
+  fmt.fmt.pix.height = kHeight;
+  fmt.fmt.pix.pixelformat = V4L2_PIX_FMT_MJPEG;
+  fmt.fmt.pix.field = V4L2_FIELD_NONE;
+  fmt.fmt.pix.sizeimage = kWidth * kHeight * 2;
+  ASSERT_EQ(xioctl(output.get(), VIDIOC_S_FMT, &fmt), 0) << std::strerror(errno);
+  ASSERT_EQ(::write(output.get(), jpegs[0].data(), jpegs[0].size()),
+            static_cast<ssize_t>(jpegs[0].size()));
+
+  drivers::V4l2CameraConfig config;
+  config.device = node;
+  config.mode = {drivers::CaptureFormat::mjpeg, kWidth, kHeight, kFps};
+  config.native = true;
+  config.lock_controls = false;
+  config.stall_timeout = 5000ms;
+  drivers::V4l2Camera camera(config);
+  camera.request_scale(2);
+  camera.start();
+  ASSERT_EQ(camera.health().state, drivers::CameraState::streaming) << camera.health().detail;
+  RecordingFeeder feeder(output.get(), jpegs, kFps);
+
+  // Frame k of the feed decoded at 1/2 by OpenCV and converted to I420 by OpenCV is what the
+  // camera must deliver, up to the DCT scaling's small differences.
+  std::vector<cv::Mat> half_i420;
+  for (const auto& jpeg : jpegs) {
+    cv::Mat bgr = cv::imdecode(jpeg, cv::IMREAD_REDUCED_COLOR_2);
+    half_i420.emplace_back();
+    cv::cvtColor(bgr, half_i420.back(), cv::COLOR_BGR2YUV_I420);
+  }
+  drivers::CameraFrame frame;
+  int half_frames = 0, full_frames = 0, matched = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline && full_frames < 5) {
+    if (camera.next(frame, 10000ms) != drivers::CaptureStatus::frame) break;
+    ASSERT_EQ(frame.format, drivers::PixelFormat::yuv420);
+    if (half_frames < 10) {
+      ASSERT_EQ(frame.image.size(), cv::Size(kWidth / 2, kHeight / 2 * 3 / 2));
+      double best = 1e9;
+      cv::Mat difference;
+      for (const cv::Mat& reference : half_i420) {
+        cv::absdiff(frame.image, reference, difference);
+        best = std::min(best, cv::mean(difference)[0]);
+      }
+      matched += best < 2.0;
+      if (++half_frames == 10) camera.request_scale(1);
+      continue;
+    }
+    ASSERT_EQ(frame.image.size(), cv::Size(kWidth, kHeight * 3 / 2));
+    ++full_frames;
+  }
+  EXPECT_EQ(half_frames, 10);
+  EXPECT_EQ(full_frames, 5);
+  EXPECT_GE(matched, 5) << "of 10 frames at half size";
+  camera.stop();
+  EXPECT_FALSE(feeder.failed());
+}
+
 }  // namespace
 }  // namespace handgrid::vm
