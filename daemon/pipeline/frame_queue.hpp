@@ -31,7 +31,7 @@ class FrameQueue {
         space_.wait(lock, [&] { return count_ < slots_.size() || closed_; });
         if (closed_) return false;
       }
-      T dropped;
+      T dropped{};
       if (count_ == slots_.size()) {
         dropped = std::move(slots_[head_]);
         head_ = (head_ + 1) % slots_.size();
