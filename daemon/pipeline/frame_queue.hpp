@@ -21,33 +21,27 @@ class FrameQueue {
  public:
   explicit FrameQueue(std::size_t capacity) : slots_(capacity) {}
 
-  // Moves `value` in. When a full queue drops its oldest entry, that entry is moved out into
-  // `value`, so that the producer can reuse its buffers. Returns false only when the queue was
-  // closed while a waiting push was blocked.
-  bool push(T& value, WhenFull when_full) {
+  // Moves `value` in. When a full queue drops its oldest entry and `displaced` is given, that
+  // entry is moved there, so that the producer can reuse its buffers. Returns false only when
+  // the queue was closed while a waiting push was blocked.
+  bool push(T value, WhenFull when_full, T* displaced = nullptr) {
     {
       std::unique_lock lock(mutex_);
       if (when_full == WhenFull::wait) {
         space_.wait(lock, [&] { return count_ < slots_.size() || closed_; });
         if (closed_) return false;
       }
-      T dropped{};
       if (count_ == slots_.size()) {
-        dropped = std::move(slots_[head_]);
+        if (displaced) *displaced = std::move(slots_[head_]);
         head_ = (head_ + 1) % slots_.size();
         --count_;
         ++dropped_;
       }
       slots_[(head_ + count_) % slots_.size()] = std::move(value);
       ++count_;
-      value = std::move(dropped);
     }
     ready_.notify_one();
     return true;
-  }
-  bool push(T&& value, WhenFull when_full) {
-    T moved = std::move(value);
-    return push(moved, when_full);
   }
 
   std::optional<T> pop_for(std::chrono::milliseconds timeout) {

@@ -14,8 +14,10 @@ namespace {
 // Two frames per camera in flight are enough to pair across small timing differences; more would
 // only add latency.
 constexpr std::size_t kFramesInFlight = 2;
-// Frames of one camera that can be anywhere at once: queued, held by the pairer, being tracked.
-constexpr std::size_t kRecycledFrames = 8;
+// Frames of one camera that can be anywhere at once: being captured, queued, held by the
+// pairer, being tracked.
+constexpr std::size_t kPairerDepth = 4;
+constexpr std::size_t kRecycledFrames = 1 + kFramesInFlight + kPairerDepth + 1;
 constexpr auto kPollTimeout = std::chrono::milliseconds(100);
 
 void take_decisions(const recognition::OnlineDecoding& decoded, HandRecognition& out) {
@@ -124,6 +126,7 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
   bool lost = false;
   drivers::CameraFrame frame;
   int scale_denom = 0;
+  bool primed = false;
   while (!stopping_) {
     const int wanted = recorder_ && recorder_->wants_full_size() ? 1 : tracker_scale_denom_;
     if (wanted != scale_denom) camera.request_scale(scale_denom = wanted);
@@ -140,10 +143,19 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
         lost = false;
         backoff.reset();
       }
-      // A frame the full queue dropped comes back in `queued`, to be decoded into again.
-      QueuedFrame queued{std::move(frame), false};
-      if (!queues_[camera_index]->push(queued, when_full)) return;
-      frame = std::move(queued.frame);
+      if (!primed) {
+        // As many frames as can be in flight at once, made now: later frames are decoded into
+        // these, whatever the timing of the threads.
+        for (std::size_t k = 1; k < kRecycledFrames; ++k) {
+          recycled_[camera_index]->push({frame.image.clone(), frame.format, 0, 0},
+                                        WhenFull::drop_oldest);
+        }
+        primed = true;
+      }
+      // A frame the full queue dropped comes back, to be decoded into again.
+      QueuedFrame displaced;
+      if (!queues_[camera_index]->push({std::move(frame), false}, when_full, &displaced)) return;
+      frame = std::move(displaced.frame);
     } else if (status == drivers::CaptureStatus::finished) {
       queues_[camera_index]->push({{}, true}, WhenFull::wait);
       return;
@@ -179,7 +191,7 @@ void TrackingPipeline::recognise(const tracker::TrackedHands& hands, PipelineSna
 }
 
 void TrackingPipeline::tracking_loop() {
-  drivers::FramePairer pairer(options_.pairing_tolerance_us);
+  drivers::FramePairer pairer(options_.pairing_tolerance_us, kPairerDepth);
   std::vector<cv::Mat> images(cameras_.size());
   std::vector<tracker::ImageFormat> formats(cameras_.size());
   std::uint64_t pairs = 0;
@@ -210,7 +222,7 @@ void TrackingPipeline::tracking_loop() {
       if (recorder_) recorder_->offer(pair->t_us, pair->frames[0], pair->frames[1]);
       for (std::size_t i = 0; i < images.size(); ++i) {
         images[i].release();
-        recycled_[i]->push(pair->frames[i], WhenFull::drop_oldest);
+        recycled_[i]->push(std::move(pair->frames[i]), WhenFull::drop_oldest);
       }
 
       // Exponential smoothing over about 30 pairs keeps the console figures steady.

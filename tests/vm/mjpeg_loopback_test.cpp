@@ -133,7 +133,12 @@ TEST(MjpegLoopback, NativeFramesAreI420DecodedAtTheRequestedScale) {
   fmt.fmt.pix.pixelformat = V4L2_PIX_FMT_MJPEG;
   fmt.fmt.pix.field = V4L2_FIELD_NONE;
   fmt.fmt.pix.sizeimage = kWidth * kHeight * 2;
-  ASSERT_EQ(xioctl(output.get(), VIDIOC_S_FMT, &fmt), 0) << std::strerror(errno);
+  if (xioctl(output.get(), VIDIOC_S_FMT, &fmt) != 0) {
+    // v4l2loopback keeps the format of the previous case's writer and refuses to set it again.
+    ASSERT_EQ(xioctl(output.get(), VIDIOC_G_FMT, &fmt), 0) << std::strerror(errno);
+    ASSERT_EQ(fmt.fmt.pix.pixelformat, static_cast<std::uint32_t>(V4L2_PIX_FMT_MJPEG));
+    ASSERT_EQ(fmt.fmt.pix.width, static_cast<std::uint32_t>(kWidth));
+  }
   ASSERT_EQ(::write(output.get(), jpegs[0].data(), jpegs[0].size()),
             static_cast<ssize_t>(jpegs[0].size()));
 
