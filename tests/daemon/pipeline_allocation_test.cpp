@@ -48,7 +48,7 @@ TEST(PipelineAllocation, NoHeapAllocationPerFramePairInSteadyState) {
   TrackingPipeline& pipeline = *running.pipeline;
   pipeline.start();
   // Warm-up: the frame buffers in circulation, the tracker's and the decoder's scratch.
-  ASSERT_TRUE(wait_for_pairs(pipeline, 240));
+  ASSERT_TRUE(wait_for_pairs(pipeline, 120));
   const long before = allocations.load();
   const std::uint64_t first = pipeline.snapshot().pairs_processed;
   // 300 more pairs: five seconds of the recording.
