@@ -7,6 +7,7 @@ add_library(handgrid_daemon
   console/daemon_console.cpp
   console/grid_command.cpp
   console/line_editor.cpp
+  console/record_command.cpp
   daemon_setup.cpp
   log/daemon_log.cpp
   health/health_monitor.cpp
@@ -14,6 +15,7 @@ add_library(handgrid_daemon
   outputs/outputs_runner.cpp
   pipeline/grid_top_view.cpp
   pipeline/tracking_pipeline.cpp
+  recording/field_recorder.cpp
   systemd/service_notifier.cpp
 )
 handgrid_target_defaults(handgrid_daemon)

@@ -4,6 +4,7 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/config/live_config.hpp"
 #include "daemon/console/daemon_console.hpp"
+#include "daemon/console/record_command.hpp"
 #include "daemon/daemon_setup.hpp"
 #include "daemon/health/health_monitor.hpp"
 #include "daemon/log/daemon_log.hpp"
@@ -119,6 +120,7 @@ int run(const std::vector<std::string>& args) {
       [&outputs](bool rejected) { outputs.set_config_rejected(rejected); });
   outputs.start();
   d::DaemonConsole console(live, outputs);
+  console.add_command(d::record_command(*tracking.recorder()));
   console.start();
   tracking.start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units

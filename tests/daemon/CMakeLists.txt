@@ -12,3 +12,19 @@ handgrid_add_test(handgrid_daemon_process_tests
 target_compile_definitions(handgrid_daemon_process_tests PRIVATE
   HANDGRID_PROGRAMS_RECORDING="${PROJECT_BINARY_DIR}/tests/cli/programs-recording")
 add_dependencies(handgrid_daemon_process_tests handgridd)
+
+# The data path on the simulated recording the build renders: native camera formats, field
+# recording; and, in a binary of its own (it replaces the global operator new), the
+# allocation-free steady state.
+handgrid_add_test(handgrid_pipeline_tests
+  SOURCES native_format_test.cpp field_recorder_test.cpp
+  LIBS handgrid_daemon)
+handgrid_add_test(handgrid_pipeline_allocation_tests
+  SOURCES pipeline_allocation_test.cpp
+  LIBS handgrid_daemon)
+foreach(needed handgrid_default_recording handgrid_default_model)
+  if(TARGET ${needed})
+    add_dependencies(handgrid_pipeline_tests ${needed})
+    add_dependencies(handgrid_pipeline_allocation_tests ${needed})
+  endif()
+endforeach()
