@@ -27,7 +27,7 @@ if(HANDGRID_SANITIZERS)
   add_link_options(-fsanitize=${HANDGRID_SANITIZERS})
 endif()
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d video)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d video aruco)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)

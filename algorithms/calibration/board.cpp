@@ -18,6 +18,16 @@ std::vector<cv::Point3f> board_points_m(const BoardSpec& board) {
   return points;
 }
 
+std::vector<cv::Point3f> view_points_m(const BoardSpec& board, const BoardView& view) {
+  const std::vector<cv::Point3f> all = board_points_m(board);
+  std::vector<cv::Point3f> points;
+  points.reserve(view.corners.size());
+  for (std::size_t i = 0; i < view.corners.size(); ++i) {
+    points.push_back(all.at(static_cast<std::size_t>(view.id_of(i))));
+  }
+  return points;
+}
+
 namespace {
 
 // A labelling of the detected grid: corner (c, r) of the canonical order is detection index
@@ -84,6 +94,18 @@ std::optional<std::vector<cv::Point2f>> canonical_corner_order(
     return ordered;
   }
   return std::nullopt;
+}
+
+std::optional<BoardView> canonical_view(const cv::Mat& gray, const BoardView& detected,
+                                        const BoardSpec& board) {
+  if (board.kind == BoardKind::charuco) {
+    if (detected.corners.empty()) return std::nullopt;
+    return detected;
+  }
+  std::optional<std::vector<cv::Point2f>> ordered =
+      canonical_corner_order(gray, detected.corners, board);
+  if (!ordered) return std::nullopt;
+  return BoardView{std::move(*ordered), {}};
 }
 
 }  // namespace handgrid::calibration

@@ -4,6 +4,8 @@
 // (sub-pixel by itself) is the fallback for rotated, foreshortened boards the classic one misses.
 #include "algorithms/calibration/corner_detection.hpp"
 
+#include "algorithms/calibration/charuco_detection.hpp"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -36,6 +38,7 @@ double min_corner_spacing_px(const std::vector<cv::Point2f>& corners, const Boar
 }  // namespace
 
 BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board) {
+  if (board.kind == BoardKind::charuco) return detect_charuco_board(gray, board);
   BoardDetection detection;
   std::vector<cv::Point2f> corners;
   const int flags =

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,13 +33,14 @@ std::vector<cv::Vec3d> board_corners_world_m(const BoardSpec& board,
   return world;
 }
 
-CameraPose solve_camera_pose(const CameraCalibration& intrinsics,
-                             const std::vector<cv::Point2f>& corners, const BoardSpec& board,
-                             const DeskBoardPlacement& placement) {
-  if (static_cast<int>(corners.size()) != board.corner_count()) {
-    throw std::invalid_argument("solve_camera_pose: corner count does not match the board");
+CameraPose solve_camera_pose(const CameraCalibration& intrinsics, const BoardView& view,
+                             const BoardSpec& board, const DeskBoardPlacement& placement) {
+  const std::vector<cv::Point2f>& corners = view.corners;
+  if (corners.size() < 4 ||
+      (view.ids.empty() && static_cast<int>(corners.size()) != board.corner_count())) {
+    throw std::invalid_argument("solve_camera_pose: too few corners, or not the board's");
   }
-  const std::vector<cv::Point3f> object = board_points_m(board);
+  const std::vector<cv::Point3f> object = view_points_m(board, view);
   cv::Vec3d rvec, tvec;
   cv::solvePnP(object, corners, cv::Mat(intrinsics.K), cv::Mat(intrinsics.D), rvec, tvec, false,
                cv::SOLVEPNP_IPPE);
@@ -64,24 +66,29 @@ CameraPose solve_camera_pose(const CameraCalibration& intrinsics,
 }
 
 BoardAgreement board_agreement(const std::vector<CameraCalibration>& cameras,
-                               const std::vector<std::vector<cv::Point2f>>& corners_per_camera,
+                               const std::vector<BoardView>& view_per_camera,
                                const std::vector<cv::Vec3d>& world_corners_m) {
-  if (cameras.size() != corners_per_camera.size()) {
-    throw std::invalid_argument("board_agreement: need one corner list per camera");
+  if (cameras.size() != view_per_camera.size()) {
+    throw std::invalid_argument("board_agreement: need one view per camera");
+  }
+  // pixels_by_id[corner][camera]; a corner counts when every camera sees it.
+  std::map<int, std::vector<cv::Point2d>> pixels_by_id;
+  for (const BoardView& view : view_per_camera) {
+    for (std::size_t i = 0; i < view.corners.size(); ++i) {
+      const int id = view.id_of(i);
+      if (id < 0 || id >= static_cast<int>(world_corners_m.size())) {
+        throw std::invalid_argument("board_agreement: a camera's corners do not match the board");
+      }
+      pixels_by_id[id].emplace_back(view.corners[i].x, view.corners[i].y);
+    }
   }
   BoardAgreement agreement;
   double sum_m = 0.0;
-  for (std::size_t corner = 0; corner < world_corners_m.size(); ++corner) {
-    std::vector<cv::Point2d> pixels;
-    for (const std::vector<cv::Point2f>& corners : corners_per_camera) {
-      if (corners.size() != world_corners_m.size()) {
-        throw std::invalid_argument("board_agreement: a camera's corners do not match the board");
-      }
-      pixels.emplace_back(corners[corner].x, corners[corner].y);
-    }
+  for (const auto& [corner, pixels] : pixels_by_id) {
+    if (pixels.size() != cameras.size()) continue;
     const std::optional<cv::Vec3d> point = triangulate_point(cameras, pixels);
     if (!point) continue;
-    const double error_m = cv::norm(*point - world_corners_m[corner]);
+    const double error_m = cv::norm(*point - world_corners_m[static_cast<std::size_t>(corner)]);
     sum_m += error_m;
     agreement.max_error_m = std::max(agreement.max_error_m, error_m);
     ++agreement.corners;

@@ -31,11 +31,10 @@ struct CameraPose {
   cv::Vec3d centre_m{};                // camera position in the world
 };
 
-// intrinsics: K and D of the camera (R, t ignored). corners in canonical order. Planar IPPE
-// followed by Levenberg-Marquardt refinement.
-CameraPose solve_camera_pose(const CameraCalibration& intrinsics,
-                             const std::vector<cv::Point2f>& corners, const BoardSpec& board,
-                             const DeskBoardPlacement& placement);
+// intrinsics: K and D of the camera (R, t ignored). view canonical (canonical_view()), at least
+// four corners. Planar IPPE followed by Levenberg-Marquardt refinement.
+CameraPose solve_camera_pose(const CameraCalibration& intrinsics, const BoardView& view,
+                             const BoardSpec& board, const DeskBoardPlacement& placement);
 
 struct BoardAgreement {
   double mean_error_m = 0.0;  // triangulated corner to its known world position
@@ -43,10 +42,10 @@ struct BoardAgreement {
   int corners = 0;
 };
 
-// Triangulates every corner from all cameras' pixels and compares with the known positions.
-// corners_per_camera[i] belongs to cameras[i]; all in canonical order.
+// Triangulates every corner all cameras see from their pixels and compares with the known
+// positions (indexed by corner id). view_per_camera[i] belongs to cameras[i]; all canonical.
 BoardAgreement board_agreement(const std::vector<CameraCalibration>& cameras,
-                               const std::vector<std::vector<cv::Point2f>>& corners_per_camera,
+                               const std::vector<BoardView>& view_per_camera,
                                const std::vector<cv::Vec3d>& world_corners_m);
 
 struct ExtrinsicLimits {

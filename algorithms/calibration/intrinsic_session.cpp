@@ -30,14 +30,18 @@ ViewOutcome IntrinsicSession::offer(const cv::Mat& image, const std::string& nam
   } else {
     gray = image;
   }
-  const BoardDetection detection = detect_board(gray, board_);
+  return offer_detection(detect_board(gray, board_), name);
+}
+
+ViewOutcome IntrinsicSession::offer_detection(const BoardDetection& detection,
+                                              const std::string& name) {
   ViewOutcome outcome;
   outcome.name = name;
   outcome.edge_width_px = detection.edge_width_px;
   outcome.rejection =
       judge_view(detection, views_, image_size_, options_.selection, &outcome.duplicate_of);
   if (outcome.rejection == ViewRejection::none) {
-    views_.push_back(detection.corners);
+    views_.push_back(detection.view());
     names_.push_back(name);
     coverage_.add_view(detection.corners);
   }

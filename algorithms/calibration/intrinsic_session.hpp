@@ -53,9 +53,15 @@ class IntrinsicSession {
 
   // image: CV_8UC1 or CV_8UC3 BGR of the session's size; throws std::invalid_argument otherwise.
   ViewOutcome offer(const cv::Mat& image, const std::string& name);
+  // The same for a board the caller has detected already (a live capture that detects every
+  // frame to see whether the board is held still).
+  ViewOutcome offer_detection(const BoardDetection& detection, const std::string& name);
 
   int accepted_views() const { return static_cast<int>(views_.size()); }
   const CoverageMap& coverage() const { return coverage_; }
+  const BoardSpec& board() const { return board_; }
+  const cv::Size& image_size() const { return image_size_; }
+  const IntrinsicSessionOptions& options() const { return options_; }
 
   // Fits on the views accepted so far and judges the result; offering more afterwards and
   // finishing again is allowed.
@@ -66,7 +72,7 @@ class IntrinsicSession {
   cv::Size image_size_;
   IntrinsicSessionOptions options_;
   ProgressCallback progress_;
-  std::vector<std::vector<cv::Point2f>> views_;
+  std::vector<BoardView> views_;
   std::vector<std::string> names_;
   CoverageMap coverage_;
   int offered_ = 0;

@@ -9,19 +9,23 @@
 
 namespace handgrid::calibration {
 
-IntrinsicFit fit_intrinsics(const std::vector<std::vector<cv::Point2f>>& views,
-                            const BoardSpec& board, const cv::Size& image_size,
-                            const IntrinsicFitOptions& options) {
+IntrinsicFit fit_intrinsics(const std::vector<BoardView>& views, const BoardSpec& board,
+                            const cv::Size& image_size, const IntrinsicFitOptions& options) {
   if (views.size() < 3) {
     throw std::invalid_argument("fit_intrinsics: at least three views of the board are needed");
   }
-  const std::vector<std::vector<cv::Point3f>> object(views.size(), board_points_m(board));
+  std::vector<std::vector<cv::Point3f>> object;
+  std::vector<std::vector<cv::Point2f>> image;
+  for (const BoardView& view : views) {
+    object.push_back(view_points_m(board, view));
+    image.push_back(view.corners);
+  }
   cv::Mat K, D, std_intrinsics, std_extrinsics, per_view;
   std::vector<cv::Mat> rvecs, tvecs;
   const int flags = options.fit_k3 ? 0 : cv::CALIB_FIX_K3;
   IntrinsicFit fit;
   fit.rms_px = cv::calibrateCamera(
-      object, views, image_size, K, D, rvecs, tvecs, std_intrinsics, std_extrinsics, per_view,
+      object, image, image_size, K, D, rvecs, tvecs, std_intrinsics, std_extrinsics, per_view,
       flags, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
   fit.K = cv::Matx33d(K);
   for (int i = 0; i < 5; ++i) fit.D[i] = D.at<double>(i);

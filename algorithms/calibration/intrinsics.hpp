@@ -27,11 +27,10 @@ struct IntrinsicFitOptions {
   bool fit_k3 = false;
 };
 
-// views: corners per view in board_points_m() order. Throws std::invalid_argument with fewer than
-// three views (the fit is underdetermined).
-IntrinsicFit fit_intrinsics(const std::vector<std::vector<cv::Point2f>>& views,
-                            const BoardSpec& board, const cv::Size& image_size,
-                            const IntrinsicFitOptions& options = {});
+// views: corners per view, complete boards or named parts of one. Throws std::invalid_argument
+// with fewer than three views (the fit is underdetermined).
+IntrinsicFit fit_intrinsics(const std::vector<BoardView>& views, const BoardSpec& board,
+                            const cv::Size& image_size, const IntrinsicFitOptions& options = {});
 
 // Angle between the board's normal and the camera's optical axis, radians: 0 facing the camera.
 double board_tilt_rad(const cv::Vec3d& board_rvec);

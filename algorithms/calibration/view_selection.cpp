@@ -3,6 +3,8 @@
 #include "algorithms/calibration/view_selection.hpp"
 
 #include <cmath>
+#include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace handgrid::calibration {
@@ -19,6 +21,10 @@ const char* view_rejection_text(ViewRejection rejection) {
       return "too little contrast (light the board evenly, avoid glare)";
     case ViewRejection::duplicate:
       return "repeats an earlier view (move or tilt the board)";
+    case ViewRejection::too_few_corners:
+      return "too little of the board in view (bring more of it into the image)";
+    case ViewRejection::collinear_corners:
+      return "the corners seen lie on one line (bring more rows of the board into view)";
   }
   return "unknown";
 }
@@ -33,22 +39,54 @@ double mean_corner_distance_px(const std::vector<cv::Point2f>& a,
   return sum / static_cast<double>(a.size());
 }
 
-ViewRejection judge_view(const BoardDetection& candidate,
-                         const std::vector<std::vector<cv::Point2f>>& accepted_corners,
+namespace {
+
+// Mean distance over the corners both views name, or infinity when they share under half of the
+// candidate's corners (then it shows a different part of the board).
+double shared_corner_distance_px(const BoardView& accepted, const BoardView& candidate) {
+  std::map<int, cv::Point2f> seen;
+  for (std::size_t i = 0; i < accepted.corners.size(); ++i) {
+    seen[accepted.id_of(i)] = accepted.corners[i];
+  }
+  double sum = 0.0;
+  std::size_t shared = 0;
+  for (std::size_t i = 0; i < candidate.corners.size(); ++i) {
+    const auto found = seen.find(candidate.id_of(i));
+    if (found == seen.end()) continue;
+    sum += cv::norm(found->second - candidate.corners[i]);
+    ++shared;
+  }
+  if (shared == 0 || 2 * shared < candidate.corners.size()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return sum / static_cast<double>(shared);
+}
+
+}  // namespace
+
+ViewRejection judge_view(const BoardDetection& candidate, const std::vector<BoardView>& accepted,
                          const cv::Size& image_size, const ViewSelectionLimits& limits,
                          int* duplicate_of) {
   if (!candidate.found) return ViewRejection::no_board;
+  const bool partial = !candidate.ids.empty();
+  if (partial && static_cast<int>(candidate.corners.size()) < limits.min_partial_corners) {
+    return ViewRejection::too_few_corners;
+  }
+  if (candidate.collinear) return ViewRejection::collinear_corners;
   if (candidate.contrast_grey < limits.min_contrast_grey) return ViewRejection::low_contrast;
   if (candidate.edge_width_px > limits.max_edge_width_px) return ViewRejection::blurred;
   const double diagonal_px = std::hypot(image_size.width, image_size.height);
   const double duplicate_px = limits.duplicate_fraction_of_diagonal * diagonal_px;
-  for (std::size_t i = 0; i < accepted_corners.size(); ++i) {
-    if (accepted_corners[i].size() != candidate.corners.size()) continue;
-    // The same board may be reported from its other end; either order counts as the same view.
-    std::vector<cv::Point2f> reversed(candidate.corners.rbegin(), candidate.corners.rend());
-    const double distance_px =
-        std::min(mean_corner_distance_px(accepted_corners[i], candidate.corners),
-                 mean_corner_distance_px(accepted_corners[i], reversed));
+  for (std::size_t i = 0; i < accepted.size(); ++i) {
+    double distance_px = std::numeric_limits<double>::infinity();
+    if (partial || !accepted[i].ids.empty()) {
+      distance_px = shared_corner_distance_px(accepted[i], candidate.view());
+    } else if (accepted[i].corners.size() == candidate.corners.size()) {
+      // The same chessboard may be reported from its other end; either order is the same view.
+      std::vector<cv::Point2f> reversed(candidate.corners.rbegin(), candidate.corners.rend());
+      distance_px = std::min(mean_corner_distance_px(accepted[i].corners, candidate.corners),
+                             mean_corner_distance_px(accepted[i].corners, reversed));
+    }
     if (distance_px < duplicate_px) {
       if (duplicate_of != nullptr) *duplicate_of = static_cast<int>(i);
       return ViewRejection::duplicate;

@@ -19,9 +19,19 @@ struct ViewSelectionLimits {
   // A view whose corners lie, on average, closer than this share of the image diagonal to those
   // of an accepted view repeats it.
   double duplicate_fraction_of_diagonal = 0.01;
+  // A partial ChArUco view with fewer corners pins the lens down too little to be worth a view.
+  int min_partial_corners = 8;
 };
 
-enum class ViewRejection { none, no_board, blurred, low_contrast, duplicate };
+enum class ViewRejection {
+  none,
+  no_board,
+  blurred,
+  low_contrast,
+  duplicate,
+  too_few_corners,
+  collinear_corners
+};
 
 const char* view_rejection_text(ViewRejection rejection);
 
@@ -30,9 +40,9 @@ double mean_corner_distance_px(const std::vector<cv::Point2f>& a,
                                const std::vector<cv::Point2f>& b);
 
 // The first reason to drop `candidate`, given the views accepted so far; `duplicate_of` receives
-// the index of the accepted view it repeats.
-ViewRejection judge_view(const BoardDetection& candidate,
-                         const std::vector<std::vector<cv::Point2f>>& accepted_corners,
+// the index of the accepted view it repeats. Views with ids are compared on the corners they
+// share; a view sharing most of its corners with an accepted one and lying close to it repeats it.
+ViewRejection judge_view(const BoardDetection& candidate, const std::vector<BoardView>& accepted,
                          const cv::Size& image_size, const ViewSelectionLimits& limits,
                          int* duplicate_of = nullptr);
 

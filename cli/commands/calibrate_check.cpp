@@ -89,10 +89,9 @@ int run_calibrate_check(const Arguments& args) {
       .option("recording", "DIR", "take both views from a recording instead")
       .option("frame", "N", "frame of the recording", "0")
       .option("out-dir", "DIR", "folder for the annotated snapshots", ".")
-      .option("board", "COLSxROWS", "inner corners of the board (movement check)", "9x6")
-      .option("square-mm", "MM", "side of one printed square (movement check)", "40")
       .option("origin-m", "X,Y,Z", "the board's first corner, as at calibration (movement check)")
       .option("yaw-deg", "DEG", "the board's yaw, as at calibration (movement check)", "0");
+  add_board_options(cli, "40");
   if (!cli.parse(args)) return 0;
 
   const RigCalibration rig = formats::read_calibration(cli.get("calibration"));
@@ -132,8 +131,8 @@ int run_calibrate_check(const Arguments& args) {
       cv::Mat gray;
       cv::cvtColor(images[camera], gray, cv::COLOR_BGR2GRAY);
       const calibration::BoardDetection detection = calibration::detect_board(gray, board);
-      const auto ordered = detection.found
-                               ? calibration::canonical_corner_order(gray, detection.corners, board)
+      const auto ordered = detection.found && detection.corners.size() >= 4
+                               ? calibration::canonical_view(gray, detection.view(), board)
                                : std::nullopt;
       if (!ordered) {
         std::cout << "warning: cam" << camera << " does not see the whole board in "
@@ -141,8 +140,12 @@ int run_calibrate_check(const Arguments& args) {
         warned = true;
         continue;
       }
+      std::vector<cv::Vec3d> seen_world;
+      for (std::size_t i = 0; i < ordered->corners.size(); ++i) {
+        seen_world.push_back(world[static_cast<std::size_t>(ordered->id_of(i))]);
+      }
       const calibration::MovementCheck moved =
-          calibration::check_movement(rig.cameras[camera], world, *ordered);
+          calibration::check_movement(rig.cameras[camera], seen_world, ordered->corners);
       std::snprintf(line, sizeof line,
                     "cam%zu: board reprojects within %.2f px (worst %.2f px)%s\n", camera,
                     moved.rms_px, moved.max_px,

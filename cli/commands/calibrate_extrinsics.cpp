@@ -21,6 +21,9 @@ int run_calibrate_extrinsics(const Arguments& args) {
       "flat, printed face up, its long side along x and its black corner squares on the\n"
       "worker's left; measure its first inner corner (the one next to the black corner square\n"
       "nearest the worker) and give it as --origin-m. Each camera must see the whole board.\n"
+      "A ChArUco board (--board charuco:COLSxROWS) lies with its print upright as seen from\n"
+      "the worker; its first corner is the print's bottom left inner corner, and a camera may\n"
+      "see only part of it.\n"
       "Prints each camera's position, the reprojection error and the two cameras' agreement on\n"
       "the corners, and writes calibration.yaml. Exits 3 when the result is not good.");
   cli.option("intrinsics0", "FILE", "cam0's intrinsics (from calibrate intrinsics)", std::nullopt,
@@ -30,12 +33,11 @@ int run_calibrate_extrinsics(const Arguments& args) {
       .option("image1", "IMAGE", "cam1's view, taken without moving the board")
       .option("recording", "DIR", "take both views from a recording instead")
       .option("frame", "N", "frame of the recording", "0")
-      .option("board", "COLSxROWS", "inner corners of the board", "9x6")
-      .option("square-mm", "MM", "side of one printed square, measured", "40")
       .option("origin-m", "X,Y,Z", "the board's first corner in the desk frame, metres",
               std::nullopt, true)
       .option("yaw-deg", "DEG", "the board's x axis turned from the desk's x axis about z", "0")
       .option("out", "FILE", "calibration to write", "calibration.yaml");
+  add_board_options(cli, "40");
   if (!cli.parse(args)) return 0;
 
   const calibration::BoardSpec board = board_from(cli);
@@ -54,7 +56,7 @@ int run_calibrate_extrinsics(const Arguments& args) {
   rig.image_width = images[0].cols;
   rig.image_height = images[0].rows;
   std::vector<calibration::CameraPose> poses;
-  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<calibration::BoardView> views;
   for (std::size_t camera = 0; camera < 2; ++camera) {
     if (images[camera].size() != intrinsics[camera].image_size) {
       throw std::runtime_error(names[camera] + " is " + std::to_string(images[camera].cols) + "x" +
@@ -67,12 +69,21 @@ int run_calibrate_extrinsics(const Arguments& args) {
     cv::Mat gray;
     cv::cvtColor(images[camera], gray, cv::COLOR_BGR2GRAY);
     const calibration::BoardDetection detection = calibration::detect_board(gray, board);
-    if (!detection.found) {
-      throw std::runtime_error(names[camera] + ": the whole " + cli.get("board") +
-                               " board is not visible (move it so this camera sees all of it, "
-                               "light it evenly, or use a board with larger squares)");
+    // A ChArUco board may be partly hidden; its pose needs corners over more than one row.
+    constexpr std::size_t kMinPartialCorners = 6;
+    if (!detection.found || detection.collinear ||
+        (!detection.ids.empty() && detection.corners.size() < kMinPartialCorners)) {
+      throw std::runtime_error(
+          names[camera] + ": " +
+          (board.kind == calibration::BoardKind::charuco
+               ? "too little of the " + cli.get("board") +
+                     " board is visible (at least 6 corners over two rows; check --dictionary "
+                     "and move the board or the camera)"
+               : "the whole " + cli.get("board") +
+                     " board is not visible (move it so this camera sees all of it, light it "
+                     "evenly, or use a board with larger squares)"));
     }
-    const auto ordered = calibration::canonical_corner_order(gray, detection.corners, board);
+    const auto ordered = calibration::canonical_view(gray, detection.view(), board);
     if (!ordered) {
       throw std::runtime_error(names[camera] +
                                ": cannot tell the board's black corner squares from its white "
@@ -80,14 +91,18 @@ int run_calibrate_extrinsics(const Arguments& args) {
     }
     poses.push_back(
         calibration::solve_camera_pose(intrinsics[camera].calibration, *ordered, board, placement));
-    corners.push_back(*ordered);
+    views.push_back(*ordered);
+    if (!ordered->ids.empty()) {
+      std::cout << "cam" << camera << " sees " << ordered->corners.size() << " of the board's "
+                << board.corner_count() << " corners\n";
+    }
     CameraCalibration calibrated = intrinsics[camera].calibration;
     calibrated.R = poses.back().R;
     calibrated.t = poses.back().t;
     rig.cameras.push_back(calibrated);
   }
   const calibration::BoardAgreement agreement = calibration::board_agreement(
-      rig.cameras, corners, calibration::board_corners_world_m(board, placement));
+      rig.cameras, views, calibration::board_corners_world_m(board, placement));
   const calibration::ExtrinsicVerdict verdict = calibration::judge_extrinsics(poses, agreement);
 
   char line[200];

@@ -15,8 +15,11 @@
 
 namespace handgrid::cli {
 
-// "9x6" inner corners plus --square-mm; throws UsageError naming the option.
+// --board "9x6" (inner corners) plus --square-mm, or "charuco:10x7" (squares) plus --square-mm,
+// --marker-mm and --dictionary; throws UsageError naming the option.
 calibration::BoardSpec board_from(const CommandLine& cli);
+// Declares the options board_from() reads.
+void add_board_options(CommandLine& cli, const char* default_square_mm);
 // --origin-m X,Y,Z and --yaw-deg.
 calibration::DeskBoardPlacement placement_from(const CommandLine& cli);
 

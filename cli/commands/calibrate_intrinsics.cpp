@@ -59,9 +59,8 @@ int run_calibrate_intrinsics(const Arguments& args) {
       "until then capture into a folder (e.g. with v4l2-ctl or `handgrid` recordings).");
   cli.option("camera", "NAME", "camera the views are from (cam0, cam1)", std::nullopt, true)
       .option("images", "DIR", "folder of board views (.png, .jpg)", std::nullopt, true)
-      .option("board", "COLSxROWS", "inner corners of the board", "9x6")
-      .option("square-mm", "MM", "side of one printed square, measured", "25")
       .option("out", "FILE", "intrinsics to write (default intrinsics-NAME.yaml)");
+  add_board_options(cli, "25");
   if (!cli.parse(args)) return 0;
 
   const calibration::BoardSpec board = board_from(cli);

@@ -1,5 +1,6 @@
 // handgrid calibrate simulate: calibration image sets of the simulated workbench with known
 // truth, for trying the calibration steps without hardware and for tests.
+#include "algorithms/calibration/charuco_detection.hpp"
 #include "base/command_line.hpp"
 #include "cli/commands/calibrate_inputs.hpp"
 #include "cli/progress_line.hpp"
@@ -20,12 +21,16 @@ int run_calibrate_simulate(const Arguments& args) {
       "Renders what an integrator would capture on the simulated workbench: DIR/cam0/ and\n"
       "DIR/cam1/ hold a 9x6 board with 25 mm squares held in the air at varied poses,\n"
       "DIR/desk/cam0.png and cam1.png the 9x6 board with 40 mm squares lying on the desk,\n"
-      "DIR/truth.yaml the true calibration. Prints the calibrate commands to run on them.");
+      "DIR/truth.yaml the true calibration. Prints the calibrate commands to run on them.\n"
+      "With --board charuco:COLSxROWS both boards are ChArUco boards instead (the desk one\n"
+      "with 40 mm squares and markers in the same proportion as the air board's).");
   cli.option("out", "DIR", "folder to create", std::nullopt, true)
       .option("views", "N", "board views per camera", "18")
       .option("seed", "N", "board poses and sensor noise", "1")
       .option("supersample", "N", "rays per pixel along each axis (2 avoids jagged edges)", "2");
+  add_board_options(cli, "25");
   if (!cli.parse(args)) return 0;
+  const calibration::BoardSpec board = board_from(cli);
 
   const std::filesystem::path out = cli.get("out");
   const RigCalibration rig = sim::make_rig({});
@@ -35,7 +40,12 @@ int run_calibrate_simulate(const Arguments& args) {
   const sim::CalibrationViewRenderer renderer(rig, layout, options,
                                               static_cast<int>(cli.get_int("supersample", 1, 4)));
   const cv::Size size(rig.image_width, rig.image_height);
-  const sim::ChessboardTarget air_board;
+  sim::ChessboardTarget air_board;
+  air_board.inner_cols = board.inner_cols;
+  air_board.inner_rows = board.inner_rows;
+  air_board.square_m = board.square_m;
+  air_board.marker_m = board.marker_m;
+  air_board.dictionary = board.dictionary;
   sim::AirPoseOptions poses_options;
   poses_options.count = static_cast<int>(cli.get_int("views", 3, 200));
 
@@ -55,8 +65,9 @@ int run_calibrate_simulate(const Arguments& args) {
       progress.update(++done);
     }
   }
-  sim::ChessboardTarget desk_board;
+  sim::ChessboardTarget desk_board = air_board;
   desk_board.square_m = 0.04;
+  desk_board.marker_m = board.marker_m * desk_board.square_m / board.square_m;
   const sim::BoardPose desk = sim::desk_board_pose(layout, desk_board);
   std::filesystem::create_directories(out / "desk");
   for (int camera = 0; camera < 2; ++camera) {
@@ -71,15 +82,33 @@ int run_calibrate_simulate(const Arguments& args) {
   std::snprintf(origin, sizeof origin, "%.4f,%.4f,%.4f", desk.first_corner_m[0],
                 desk.first_corner_m[1], desk.first_corner_m[2]);
   const std::string d = out.string();
+  std::string board_options;
+  if (board.kind == calibration::BoardKind::charuco) {
+    char text[160];
+    std::snprintf(text, sizeof text, " --board %s --marker-mm %.1f --dictionary %s",
+                  cli.get("board").c_str(), desk_board.marker_m * 1000.0,
+                  calibration::charuco_dictionary_name(board.dictionary).c_str());
+    board_options = text;
+  }
+  char air_options[200];
+  if (board.kind == calibration::BoardKind::charuco) {
+    std::snprintf(air_options, sizeof air_options,
+                  " --board %s --square-mm %.1f --marker-mm %.1f --dictionary %s",
+                  cli.get("board").c_str(), board.square_m * 1000.0, board.marker_m * 1000.0,
+                  calibration::charuco_dictionary_name(board.dictionary).c_str());
+  } else {
+    std::snprintf(air_options, sizeof air_options, " --board %s --square-mm %.1f",
+                  cli.get("board").c_str(), board.square_m * 1000.0);
+  }
   std::cout << "wrote " << d << "; calibrate it with:\n"
             << "  handgrid calibrate intrinsics --camera cam0 --images " << d << "/cam0 --out " << d
-            << "/intrinsics-cam0.yaml\n"
+            << "/intrinsics-cam0.yaml" << air_options << "\n"
             << "  handgrid calibrate intrinsics --camera cam1 --images " << d << "/cam1 --out " << d
-            << "/intrinsics-cam1.yaml\n"
+            << "/intrinsics-cam1.yaml" << air_options << "\n"
             << "  handgrid calibrate extrinsics --intrinsics0 " << d
             << "/intrinsics-cam0.yaml --intrinsics1 " << d << "/intrinsics-cam1.yaml --image0 " << d
-            << "/desk/cam0.png --image1 " << d << "/desk/cam1.png --square-mm 40 --origin-m "
-            << origin << " --out " << d << "/calibration.yaml\n";
+            << "/desk/cam0.png --image1 " << d << "/desk/cam1.png --square-mm 40" << board_options
+            << " --origin-m " << origin << " --out " << d << "/calibration.yaml\n";
   return 0;
 }
 

@@ -20,5 +20,7 @@ add_library(handgrid_sim_render STATIC
   tile_bins.cpp
 )
 handgrid_target_defaults(handgrid_sim_render)
-target_link_libraries(handgrid_sim_render PUBLIC handgrid_algorithms opencv_core opencv_imgproc
+# handgrid_calibration lays out the ChArUco boards it renders as OpenCV's aruco module does.
+target_link_libraries(handgrid_sim_render PUBLIC handgrid_algorithms handgrid_calibration
+                      opencv_core opencv_imgproc
                       Eigen3::Eigen)

@@ -3,6 +3,7 @@
 handgrid_add_test(handgrid_calibration_tests
   SOURCES
     calibration_aiming_test.cpp
+    calibration_charuco_test.cpp
     calibration_photos_test.cpp
     calibration_sim_test.cpp
     calibration_verdict_test.cpp

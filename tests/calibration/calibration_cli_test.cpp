@@ -68,6 +68,27 @@ TEST(CalibrateCommand, IntrinsicsFromOpenCvSamplePhotographs) {
   EXPECT_EQ(static_cast<int>(storage["image_width"]), 640);
 }
 
+TEST(CalibrateCommand, IntrinsicsFromSimulatedCharucoViews) {
+  const auto dir = fresh_dir("charuco");
+  const std::string board =
+      " --board charuco:7x5 --square-mm 40 --marker-mm 24 --dictionary DICT_4X4_50";
+  const ProgramRun rendered =
+      run("calibrate simulate --out " + dir.string() + " --views 8 --supersample 1 --seed 4" + board);
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.output;
+  const auto out = dir / "intrinsics-cam0.yaml";
+  const ProgramRun r = run("calibrate intrinsics --camera cam0 --images " +
+                           (dir / "cam0").string() + board + " --out " + out.string());
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
+  cv::FileStorage storage(out.string(), cv::FileStorage::READ);
+  ASSERT_TRUE(storage.isOpened()) << r.output;
+  cv::Mat K;
+  storage["K"] >> K;
+  ASSERT_EQ(K.rows, 3);
+  // The simulated cameras' focal length (simulator/render/camera_rig.hpp): 520 px. Eight views
+  // rendered at one ray per pixel reach it within 2 % (the 0.5 % case is calibration_charuco_test).
+  EXPECT_NEAR(K.at<double>(0, 0), 520.0, 0.02 * 520.0) << r.output;
+}
+
 TEST(CalibrateCommand, ErrorsNameTheFileAndTheFix) {
   const ProgramRun missing = run("calibrate intrinsics --camera cam0 --images /nonexistent/views");
   EXPECT_EQ(missing.exit_code, 1);
@@ -89,6 +110,25 @@ TEST(CalibrateCommand, ErrorsNameTheFileAndTheFix) {
       << no_intrinsics.output;
   EXPECT_NE(no_intrinsics.output.find("calibrate intrinsics"), std::string::npos)
       << no_intrinsics.output;
+
+  const ProgramRun no_marker =
+      run("calibrate intrinsics --camera cam0 --images /tmp --board charuco:7x5 --square-mm 40");
+  EXPECT_EQ(no_marker.exit_code, 2);
+  EXPECT_NE(no_marker.output.find("needs --marker-mm"), std::string::npos) << no_marker.output;
+
+  const ProgramRun bad_dictionary =
+      run("calibrate intrinsics --camera cam0 --images /tmp --board charuco:7x5 --square-mm 40 "
+          "--marker-mm 30 --dictionary DICT_9X9_5");
+  EXPECT_EQ(bad_dictionary.exit_code, 2);
+  EXPECT_NE(bad_dictionary.output.find("DICT_5X5_100"), std::string::npos) << bad_dictionary.output;
+
+  // 10x8 squares carry 40 markers; DICT_APRILTAG_16h5 has 30.
+  const ProgramRun small_dictionary =
+      run("calibrate intrinsics --camera cam0 --images /tmp --board charuco:10x8 --square-mm 40 "
+          "--marker-mm 30 --dictionary DICT_APRILTAG_16h5");
+  EXPECT_EQ(small_dictionary.exit_code, 2);
+  EXPECT_NE(small_dictionary.output.find("fewer markers than the 40"), std::string::npos)
+      << small_dictionary.output;
 
   const ProgramRun unknown = run("calibrate stereo");
   EXPECT_EQ(unknown.exit_code, 2);

@@ -78,7 +78,7 @@ TEST(CalibrationSimulated, DeskBoardGivesBothCameraPoses) {
   const sim::CalibrationViewRenderer renderer(rig, layout, sim::RenderOptions{}, kDeskSupersample);
 
   std::vector<CameraPose> poses;
-  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<BoardView> views;
   for (int camera = 0; camera < 2; ++camera) {
     const cv::Mat gray = gray_of(renderer.render(camera, target, truth_pose, 100));
     const BoardDetection detection = detect_board(gray, board);
@@ -90,14 +90,15 @@ TEST(CalibrationSimulated, DeskBoardGivesBothCameraPoses) {
     const cv::Point2d first = project(rig.cameras[camera], truth_pose.first_corner_m);
     EXPECT_LT(cv::norm(cv::Point2d((*ordered)[0]) - first), 1.0) << "cam" << camera;
 
-    const CameraPose pose = solve_camera_pose(rig.cameras[camera], *ordered, board, placement);
+    const CameraPose pose =
+        solve_camera_pose(rig.cameras[camera], BoardView{*ordered, {}}, board, placement);
     EXPECT_LT(pose.rms_px, 1.0) << "cam" << camera;
     EXPECT_LT(cv::norm(pose.centre_m - camera_centre_m(rig.cameras[camera])), 0.005)
         << "cam" << camera;
     EXPECT_LT(rotation_difference_rad(pose.R, rig.cameras[camera].R), 0.3 * CV_PI / 180.0)
         << "cam" << camera;
     poses.push_back(pose);
-    corners.push_back(*ordered);
+    views.push_back({*ordered, {}});
   }
   std::vector<CameraCalibration> solved = rig.cameras;
   for (int camera = 0; camera < 2; ++camera) {
@@ -105,7 +106,7 @@ TEST(CalibrationSimulated, DeskBoardGivesBothCameraPoses) {
     solved[camera].t = poses[camera].t;
   }
   const BoardAgreement agreement =
-      board_agreement(solved, corners, board_corners_world_m(board, placement));
+      board_agreement(solved, views, board_corners_world_m(board, placement));
   EXPECT_EQ(agreement.corners, board.corner_count());
   EXPECT_LT(agreement.mean_error_m, 0.003);
   EXPECT_TRUE(judge_extrinsics(poses, agreement).good);

@@ -47,6 +47,12 @@ std::vector<std::vector<cv::Point2f>> covering_views() {
   return views;
 }
 
+std::vector<BoardView> as_views(const std::vector<std::vector<cv::Point2f>>& corners) {
+  std::vector<BoardView> views;
+  for (const auto& view : corners) views.push_back({view, {}});
+  return views;
+}
+
 CoverageMap coverage_of(const std::vector<std::vector<cv::Point2f>>& views) {
   CoverageMap coverage(kImage);
   for (const auto& view : views) coverage.add_view(view);
@@ -70,7 +76,7 @@ TEST(CalibrationCoverage, CountsEachViewOncePerCell) {
 
 TEST(CalibrationVerdict, WellSpreadTiltedViewsAreGood) {
   const auto views = covering_views();
-  const IntrinsicFit fit = fit_intrinsics(views, kBoard, kImage);
+  const IntrinsicFit fit = fit_intrinsics(as_views(views), kBoard, kImage);
   EXPECT_NEAR(fit.K(0, 0), 500.0, 0.5);
   const IntrinsicVerdict verdict = judge_intrinsics(&fit, 13, coverage_of(views));
   EXPECT_EQ(verdict.kind, IntrinsicVerdictKind::good);
@@ -80,7 +86,7 @@ TEST(CalibrationVerdict, WellSpreadTiltedViewsAreGood) {
 TEST(CalibrationVerdict, TooFewViewsAskForMore) {
   const auto all = covering_views();
   const std::vector<std::vector<cv::Point2f>> views(all.begin(), all.begin() + 5);
-  const IntrinsicFit fit = fit_intrinsics(views, kBoard, kImage);
+  const IntrinsicFit fit = fit_intrinsics(as_views(views), kBoard, kImage);
   const IntrinsicVerdict verdict = judge_intrinsics(&fit, 5, coverage_of(views));
   EXPECT_EQ(verdict.kind, IntrinsicVerdictKind::collect_more_views);
   ASSERT_FALSE(verdict.reasons.empty());
@@ -93,7 +99,7 @@ TEST(CalibrationVerdict, NamesTheRegionsNeverCovered) {
   for (int i = 0; i < 12; ++i) {
     views.push_back(board_view(110 + 40 * i, 150, 1.0, i % 2 == 0 ? 0.5 : -0.5));
   }
-  const IntrinsicFit fit = fit_intrinsics(views, kBoard, kImage);
+  const IntrinsicFit fit = fit_intrinsics(as_views(views), kBoard, kImage);
   const IntrinsicVerdict verdict = judge_intrinsics(&fit, 12, coverage_of(views));
   EXPECT_EQ(verdict.kind, IntrinsicVerdictKind::collect_more_views);
   EXPECT_EQ(verdict.missing_regions,
@@ -107,7 +113,7 @@ TEST(CalibrationVerdict, FrontalViewsOnlyAskForTilt) {
       views.push_back(board_view(110 + 140 * col, 90 + 150 * row, 0.8 + 0.05 * col, 0.05));
     }
   }
-  const IntrinsicFit fit = fit_intrinsics(views, kBoard, kImage);
+  const IntrinsicFit fit = fit_intrinsics(as_views(views), kBoard, kImage);
   const IntrinsicVerdict verdict = judge_intrinsics(&fit, 12, coverage_of(views));
   EXPECT_EQ(verdict.kind, IntrinsicVerdictKind::collect_more_views);
   ASSERT_EQ(verdict.reasons.size(), 1u);
@@ -120,7 +126,7 @@ TEST(CalibrationVerdict, ABadViewMakesAPoorFitAndIsNamed) {
   for (std::size_t i = 0; i < views[4].size(); ++i) {
     views[4][i] += cv::Point2f(i % 2 == 0 ? 6.0f : -6.0f, i % 3 == 0 ? 5.0f : -4.0f);
   }
-  const IntrinsicFit fit = fit_intrinsics(views, kBoard, kImage);
+  const IntrinsicFit fit = fit_intrinsics(as_views(views), kBoard, kImage);
   const IntrinsicVerdict verdict = judge_intrinsics(&fit, 13, coverage_of(views));
   EXPECT_EQ(verdict.kind, IntrinsicVerdictKind::poor_fit);
   EXPECT_EQ(verdict.outlier_views, std::vector<int>{4});
@@ -128,20 +134,21 @@ TEST(CalibrationVerdict, ABadViewMakesAPoorFitAndIsNamed) {
 
 TEST(CalibrationViewSelection, RepeatedBoardIsADuplicateEvenFromTheOtherEnd) {
   const auto view = board_view(320, 240, 0.8, 0.3);
-  BoardDetection again{true, view, 2.0, 150.0};
+  BoardDetection again{true, view, 2.0, 150.0, {}, false};
   // 1 % of the 800 px diagonal is 8 px: a 3 px shift repeats the view, a 20 px one does not.
   for (cv::Point2f& p : again.corners) p += cv::Point2f(3.0f, 0.0f);
   int duplicate_of = -1;
-  EXPECT_EQ(judge_view(again, {view}, kImage, {}, &duplicate_of), ViewRejection::duplicate);
+  EXPECT_EQ(judge_view(again, {BoardView{view, {}}}, kImage, {}, &duplicate_of),
+            ViewRejection::duplicate);
   EXPECT_EQ(duplicate_of, 0);
   std::reverse(again.corners.begin(), again.corners.end());
-  EXPECT_EQ(judge_view(again, {view}, kImage, {}), ViewRejection::duplicate);
+  EXPECT_EQ(judge_view(again, {BoardView{view, {}}}, kImage, {}), ViewRejection::duplicate);
   for (cv::Point2f& p : again.corners) p += cv::Point2f(17.0f, 0.0f);
-  EXPECT_EQ(judge_view(again, {view}, kImage, {}), ViewRejection::none);
+  EXPECT_EQ(judge_view(again, {BoardView{view, {}}}, kImage, {}), ViewRejection::none);
 }
 
 TEST(CalibrationViewSelection, RejectsBlurAndLowContrastByTheirLimits) {
-  BoardDetection detection{true, board_view(320, 240, 0.8, 0.3), 5.5, 150.0};
+  BoardDetection detection{true, board_view(320, 240, 0.8, 0.3), 5.5, 150.0, {}, false};
   EXPECT_EQ(judge_view(detection, {}, kImage, {}), ViewRejection::blurred);
   detection.edge_width_px = 2.0;
   detection.contrast_grey = 30.0;
