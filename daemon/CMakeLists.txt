@@ -1,6 +1,7 @@
 # handgridd: configuration, threads and wiring. Thin: the work is in algorithms/ and drivers/.
 add_library(handgrid_daemon
   config/config_schema.cpp
+  console/calibrate_capture.cpp
   console/command_interpreter.cpp
   console/console_session.cpp
   console/daemon_console.cpp
@@ -16,7 +17,7 @@ handgrid_target_defaults(handgrid_daemon)
 target_compile_definitions(handgrid_daemon PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_drivers_modbus
                       handgrid_can handgrid_drivers_gpio handgrid_tracker
-                      handgrid_recognition handgrid_formats
+                      handgrid_recognition handgrid_formats handgrid_calibration
                       yaml-cpp Threads::Threads)
 
 add_executable(handgridd handgridd_main.cpp)

@@ -5,6 +5,7 @@
 add_library(handgrid_calibration STATIC
   aiming.cpp
   board.cpp
+  board_text.cpp
   charuco_detection.cpp
   corner_detection.cpp
   coverage.cpp
@@ -13,6 +14,7 @@ add_library(handgrid_calibration STATIC
   intrinsic_session.cpp
   intrinsic_verdict.cpp
   intrinsics.cpp
+  steady_board.cpp
   view_selection.cpp
 )
 handgrid_target_defaults(handgrid_calibration)

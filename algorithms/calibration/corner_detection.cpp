@@ -1,7 +1,8 @@
 // The classic detector refined by cv::cornerSubPix first: it is fast and, on OpenCV's sample
 // photographs, the more accurate. Its refinement window follows the board's size in the image
 // because a fixed 11x11 window straddles corners on a distant board. cv::findChessboardCornersSB
-// (sub-pixel by itself) is the fallback for rotated, foreshortened boards the classic one misses.
+// (sub-pixel by itself) is the fallback for rotated, foreshortened boards the classic one misses,
+// when there is time for it.
 #include "algorithms/calibration/corner_detection.hpp"
 
 #include "algorithms/calibration/charuco_detection.hpp"
@@ -37,18 +38,31 @@ double min_corner_spacing_px(const std::vector<cv::Point2f>& corners, const Boar
 
 }  // namespace
 
-BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board) {
+BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board, DetectionEffort effort) {
   if (board.kind == BoardKind::charuco) return detect_charuco_board(gray, board);
   BoardDetection detection;
   std::vector<cv::Point2f> corners;
   const int flags =
       cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK;
-  if (cv::findChessboardCorners(gray, board.pattern_size(), corners, flags)) {
+  // The classic detector's search takes 0.1-0.3 s on a full 640x480 scene with a board but a
+  // tenth of that at half size; the corners are then refined at full size all the same.
+  bool found = false;
+  if (effort == DetectionEffort::live && gray.cols >= 640) {
+    cv::Mat half;
+    cv::resize(gray, half, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+    found = cv::findChessboardCorners(half, board.pattern_size(), corners, flags);
+    // Pixel centres: half-size pixel x covers full-size pixels 2x and 2x + 1.
+    for (cv::Point2f& p : corners) p = p * 2.0f + cv::Point2f(0.5f, 0.5f);
+  }
+  // A distant board's squares are too small at half size.
+  if (!found) found = cv::findChessboardCorners(gray, board.pattern_size(), corners, flags);
+  if (found) {
     const double spacing_px = min_corner_spacing_px(corners, board);
     const int half_window = std::clamp(static_cast<int>(spacing_px * 0.5), 2, 11);
     cv::cornerSubPix(gray, corners, cv::Size(half_window, half_window), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 40, 0.001));
-  } else if (!cv::findChessboardCornersSB(gray, board.pattern_size(), corners,
+  } else if (effort == DetectionEffort::live ||
+             !cv::findChessboardCornersSB(gray, board.pattern_size(), corners,
                                           cv::CALIB_CB_NORMALIZE_IMAGE)) {
     return detection;
   }

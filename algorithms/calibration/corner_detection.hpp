@@ -25,9 +25,15 @@ struct BoardDetection {
   BoardView view() const { return BoardView{corners, ids}; }
 };
 
+// How hard to look. A live stream is searched at frame rate, where the sector-based chessboard
+// detector (about half a second a frame) cannot keep up; a board held still is found by the
+// classic one in the next frames anyway.
+enum class DetectionEffort { thorough, live };
+
 // gray: CV_8UC1. A chessboard: the classic detector refined by cv::cornerSubPix with a window
-// half the corner spacing wide on each side, else the sector-based detector (sub-pixel by
-// itself). A ChArUco board: detect_charuco_board().
-BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board);
+// half the corner spacing wide on each side, else (thorough only) the sector-based detector
+// (sub-pixel by itself). A ChArUco board: detect_charuco_board().
+BoardDetection detect_board(const cv::Mat& gray, const BoardSpec& board,
+                            DetectionEffort effort = DetectionEffort::thorough);
 
 }  // namespace handgrid::calibration

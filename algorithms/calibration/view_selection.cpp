@@ -64,6 +64,17 @@ double shared_corner_distance_px(const BoardView& accepted, const BoardView& can
 
 }  // namespace
 
+double view_distance_px(const BoardView& a, const BoardView& b) {
+  if (!a.ids.empty() || !b.ids.empty()) return shared_corner_distance_px(a, b);
+  if (a.corners.size() != b.corners.size() || a.corners.empty()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  // The same chessboard may be reported from its other end; either order is the same view.
+  const std::vector<cv::Point2f> reversed(b.corners.rbegin(), b.corners.rend());
+  return std::min(mean_corner_distance_px(a.corners, b.corners),
+                  mean_corner_distance_px(a.corners, reversed));
+}
+
 ViewRejection judge_view(const BoardDetection& candidate, const std::vector<BoardView>& accepted,
                          const cv::Size& image_size, const ViewSelectionLimits& limits,
                          int* duplicate_of) {
@@ -77,17 +88,9 @@ ViewRejection judge_view(const BoardDetection& candidate, const std::vector<Boar
   if (candidate.edge_width_px > limits.max_edge_width_px) return ViewRejection::blurred;
   const double diagonal_px = std::hypot(image_size.width, image_size.height);
   const double duplicate_px = limits.duplicate_fraction_of_diagonal * diagonal_px;
+  const BoardView view = candidate.view();
   for (std::size_t i = 0; i < accepted.size(); ++i) {
-    double distance_px = std::numeric_limits<double>::infinity();
-    if (partial || !accepted[i].ids.empty()) {
-      distance_px = shared_corner_distance_px(accepted[i], candidate.view());
-    } else if (accepted[i].corners.size() == candidate.corners.size()) {
-      // The same chessboard may be reported from its other end; either order is the same view.
-      std::vector<cv::Point2f> reversed(candidate.corners.rbegin(), candidate.corners.rend());
-      distance_px = std::min(mean_corner_distance_px(accepted[i].corners, candidate.corners),
-                             mean_corner_distance_px(accepted[i].corners, reversed));
-    }
-    if (distance_px < duplicate_px) {
+    if (view_distance_px(accepted[i], view) < duplicate_px) {
       if (duplicate_of != nullptr) *duplicate_of = static_cast<int>(i);
       return ViewRejection::duplicate;
     }

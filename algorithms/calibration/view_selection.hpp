@@ -39,6 +39,10 @@ const char* view_rejection_text(ViewRejection rejection);
 double mean_corner_distance_px(const std::vector<cv::Point2f>& a,
                                const std::vector<cv::Point2f>& b);
 
+// How far apart two views of the same board are: the mean distance over the corners they share
+// (a chessboard read from either end), or infinity when they share under half of b's corners.
+double view_distance_px(const BoardView& a, const BoardView& b);
+
 // The first reason to drop `candidate`, given the views accepted so far; `duplicate_of` receives
 // the index of the accepted view it repeats. Views with ids are compared on the corners they
 // share; a view sharing most of its corners with an accepted one and lying close to it repeats it.

@@ -1,7 +1,7 @@
 // File handling of the calibrate subcommands; the computation is in algorithms/calibration.
 #include "cli/commands/calibrate_inputs.hpp"
 
-#include "algorithms/calibration/charuco_detection.hpp"
+#include "algorithms/calibration/board_text.hpp"
 #include "formats/calibration_file.hpp"
 #include "formats/recording.hpp"
 
@@ -17,59 +17,21 @@
 namespace handgrid::cli {
 
 calibration::BoardSpec board_from(const CommandLine& cli) {
-  const std::string text = cli.get("board");
-  calibration::BoardSpec board;
-  const bool charuco = text.rfind("charuco:", 0) == 0;
-  int cols = 0, rows = 0;
-  char x = 0;
-  std::istringstream in(charuco ? text.substr(8) : text);
-  const bool parsed =
-      static_cast<bool>(in >> cols >> x >> rows) && (x == 'x' || x == 'X') && in.eof();
-  if (charuco) {
-    if (!parsed || cols < 3 || rows < 3) {
-      throw UsageError("--board " + text +
-                       ": expected charuco:COLSxROWS with the count of squares, e.g. "
-                       "charuco:10x7 (at least 3 each way)");
-    }
-    board.kind = calibration::BoardKind::charuco;
-    board.inner_cols = cols - 1;
-    board.inner_rows = rows - 1;
-    board.square_m = cli.get_double("square-mm", 2.0, 500.0) / 1000.0;
-    if (!cli.has("marker-mm")) {
-      throw UsageError("--board " + text +
-                       " needs --marker-mm, the printed side of one ArUco marker, measured");
-    }
-    board.marker_m = cli.get_double("marker-mm", 1.0, 500.0) / 1000.0;
-    if (board.marker_m >= board.square_m) {
-      throw UsageError("--marker-mm " + cli.get("marker-mm") +
-                       " is not smaller than --square-mm: measure a marker's black border, not "
-                       "its square");
-    }
-    const std::string dictionary = cli.get("dictionary");
-    const std::optional<int> id = calibration::charuco_dictionary_from_name(dictionary);
-    if (!id) {
-      throw UsageError("--dictionary " + dictionary + ": not an ArUco dictionary; one of " +
-                       calibration::charuco_dictionary_names());
-    }
-    board.dictionary = *id;
-    const int markers = (cols * rows) / 2;
-    if (cv::aruco::getPredefinedDictionary(board.dictionary)->bytesList.rows < markers) {
-      throw UsageError("--dictionary " + dictionary + " has fewer markers than the " +
-                       std::to_string(markers) + " of a " + text +
-                       " board: print the board with the dictionary it was generated with");
-    }
-    return board;
+  calibration::BoardText text;
+  text.board = cli.get("board");
+  text.square_mm = cli.get_double("square-mm", 2.0, 500.0);
+  if (cli.has("marker-mm")) text.marker_mm = cli.get_double("marker-mm", 1.0, 500.0);
+  text.dictionary = cli.get("dictionary");
+  std::string error;
+  const calibration::BoardSpec board = calibration::board_from_text(text, error);
+  // Name the options as the integrator typed them.
+  for (const auto& [word, option] : {std::pair<std::string, std::string>{"board ", "--board "},
+                                     {"square size ", "--square-mm "},
+                                     {"marker size ", "--marker-mm "},
+                                     {"dictionary ", "--dictionary "}}) {
+    if (error.rfind(word, 0) == 0) error = option + error.substr(word.size());
   }
-  board.inner_cols = cols;
-  board.inner_rows = rows;
-  if (!parsed || board.inner_cols < 3 || board.inner_rows < 3 ||
-      board.inner_cols == board.inner_rows) {
-    throw UsageError("--board " + text +
-                     ": expected the inner-corner count as COLSxROWS, e.g. 9x6 for a board of "
-                     "10x7 squares (at least 3 each way, and different so its rotation is known), "
-                     "or charuco:COLSxROWS squares");
-  }
-  board.square_m = cli.get_double("square-mm", 2.0, 500.0) / 1000.0;
+  if (!error.empty()) throw UsageError(error);
   return board;
 }
 

@@ -5,6 +5,8 @@
 #include "cli/commands/calibrate_inputs.hpp"
 #include "cli/progress_line.hpp"
 #include "cli/subcommand.hpp"
+#include "daemon/console/calibrate_capture.hpp"
+#include "drivers/camera/v4l2/v4l2_camera.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -46,6 +48,49 @@ void print_report(const calibration::IntrinsicReport& report,
   }
 }
 
+int finish_and_write(const CommandLine& cli, const calibration::IntrinsicSession& session,
+                     const std::vector<calibration::ViewOutcome>& rejected) {
+  const calibration::IntrinsicReport report = session.finish();
+  print_report(report, rejected);
+  if (report.fit) {
+    const std::string camera = cli.get("camera");
+    const std::filesystem::path out = cli.has("out")
+                                          ? std::filesystem::path(cli.get("out"))
+                                          : std::filesystem::path("intrinsics-" + camera + ".yaml");
+    CameraIntrinsics intrinsics{camera, session.image_size(), {}, report.fit->rms_px};
+    intrinsics.calibration.K = report.fit->K;
+    intrinsics.calibration.D = report.fit->D;
+    write_intrinsics(out, intrinsics);
+    std::cout << "wrote " << out.string() << "\n";
+  }
+  return report.verdict.kind == calibration::IntrinsicVerdictKind::good ? 0 : 3;
+}
+
+int run_live_capture(const CommandLine& cli, const calibration::BoardSpec& board,
+                     drivers::Camera& camera, const daemon::LiveCaptureOptions& options) {
+  camera.start();
+  daemon::LiveIntrinsicCapture capture(camera, board, options);
+  std::cout << "handgrid calibrate intrinsics: capturing from " << camera.name()
+            << "; hold the board still in one place after another, tilted, into every corner\n"
+            << std::flush;
+  std::optional<daemon::LiveCaptureEnd> end;
+  while (!(end = capture.step(std::chrono::milliseconds(500)))) {
+    if (capture.take_news()) std::cout << "  " << capture.progress_text() << "\n" << std::flush;
+  }
+  camera.stop();
+  std::cout << "handgrid calibrate intrinsics: capture ended ("
+            << daemon::live_capture_end_text(*end) << "): " << capture.progress_text() << "\n";
+  if (capture.session() == nullptr) {
+    std::cout << "verdict: "
+              << calibration::verdict_kind_text(
+                     calibration::IntrinsicVerdictKind::collect_more_views)
+              << "\n  no frame came from " << camera.name()
+              << " (check `handgrid cams` and the --mode)\n";
+    return 3;
+  }
+  return finish_and_write(cli, *capture.session(), {});
+}
+
 }  // namespace
 
 int run_calibrate_intrinsics(const Arguments& args) {
@@ -55,15 +100,42 @@ int run_calibrate_intrinsics(const Arguments& args) {
       "held still, filling every part of the image and tilted up to 45 degrees). Blurred and\n"
       "repeated views are skipped. Prints the reprojection error per view, a coverage map and\n"
       "a verdict (good / collect more views / poor fit) and writes the intrinsics. Exits 3\n"
-      "when the verdict is not good. Live capture (--device) comes with the V4L2 back end;\n"
-      "until then capture into a folder (e.g. with v4l2-ctl or `handgrid` recordings).");
+      "when the verdict is not good. With --device the views come live from a V4L2 camera:\n"
+      "hold the board still in one place after another; a view is kept once the board has\n"
+      "been still for a few frames and differs from the views kept so far, until --views are\n"
+      "kept and every region of the image is covered, or --timeout-s passes.");
   cli.option("camera", "NAME", "camera the views are from (cam0, cam1)", std::nullopt, true)
-      .option("images", "DIR", "folder of board views (.png, .jpg)", std::nullopt, true)
+      .option("images", "DIR", "folder of board views (.png, .jpg)")
+      .option("device", "PATH", "live V4L2 camera instead, e.g. /dev/handgrid-cam0")
+      .option("mode", "MODE", "--device: capture mode", "yuyv 640x480@30")
+      .option("views", "N", "--device: views to keep", "15")
+      .option("timeout-s", "S", "--device: give up after this long", "180")
       .option("out", "FILE", "intrinsics to write (default intrinsics-NAME.yaml)");
   add_board_options(cli, "25");
   if (!cli.parse(args)) return 0;
 
   const calibration::BoardSpec board = board_from(cli);
+  if (cli.has("device") == cli.has("images")) {
+    throw UsageError("give either --images DIR (a folder of views) or --device PATH (a camera)");
+  }
+  if (cli.has("device")) {
+    const std::optional<drivers::CaptureMode> mode = drivers::parse_capture_mode(cli.get("mode"));
+    if (!mode) {
+      throw UsageError("--mode " + cli.get("mode") +
+                       ": expected FORMAT WIDTHxHEIGHT@FPS, e.g. \"yuyv 640x480@30\" (see "
+                       "`handgrid cams`)");
+    }
+    drivers::V4l2CameraConfig config;
+    config.device = cli.get("device");
+    config.mode = *mode;
+    drivers::V4l2Camera camera(config, [](const std::string& line) {
+      std::cerr << "handgrid calibrate intrinsics: " << line << "\n";
+    });
+    daemon::LiveCaptureOptions options;
+    options.target_views = static_cast<int>(cli.get_int("views", 3, 200));
+    options.timeout = std::chrono::seconds(cli.get_int("timeout-s", 1, 3600));
+    return run_live_capture(cli, board, camera, options);
+  }
   const std::vector<std::filesystem::path> files = image_files(cli.get("images"));
   const cv::Mat first = read_image_file(files.front());
   ProgressLine progress("handgrid calibrate intrinsics: detecting the board",
@@ -87,20 +159,7 @@ int run_calibrate_intrinsics(const Arguments& args) {
   progress.finish();
   std::cout << "handgrid calibrate intrinsics: fitting " << session.accepted_views() << " of "
             << files.size() << " views\n";
-  const calibration::IntrinsicReport report = session.finish();
-  print_report(report, rejected);
-  if (report.fit) {
-    const std::string camera = cli.get("camera");
-    const std::filesystem::path out = cli.has("out")
-                                          ? std::filesystem::path(cli.get("out"))
-                                          : std::filesystem::path("intrinsics-" + camera + ".yaml");
-    CameraIntrinsics intrinsics{camera, first.size(), {}, report.fit->rms_px};
-    intrinsics.calibration.K = report.fit->K;
-    intrinsics.calibration.D = report.fit->D;
-    write_intrinsics(out, intrinsics);
-    std::cout << "wrote " << out.string() << "\n";
-  }
-  return report.verdict.kind == calibration::IntrinsicVerdictKind::good ? 0 : 3;
+  return finish_and_write(cli, session, rejected);
 }
 
 }  // namespace handgrid::cli

@@ -16,3 +16,9 @@ handgrid_add_test(handgrid_calibration_cli_tests
 )
 # The program under test must be built before the tests run.
 add_dependencies(handgrid_calibration_cli_tests handgrid)
+
+# Live capture through the Camera interface, fed by a simulated camera (daemon/console).
+handgrid_add_test(handgrid_calibration_live_tests
+  SOURCES calibration_live_test.cpp
+  LIBS handgrid_daemon handgrid_sim_render
+)

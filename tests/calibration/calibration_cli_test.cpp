@@ -72,8 +72,8 @@ TEST(CalibrateCommand, IntrinsicsFromSimulatedCharucoViews) {
   const auto dir = fresh_dir("charuco");
   const std::string board =
       " --board charuco:7x5 --square-mm 40 --marker-mm 24 --dictionary DICT_4X4_50";
-  const ProgramRun rendered =
-      run("calibrate simulate --out " + dir.string() + " --views 8 --supersample 1 --seed 4" + board);
+  const ProgramRun rendered = run("calibrate simulate --out " + dir.string() +
+                                  " --views 8 --supersample 1 --seed 4" + board);
   ASSERT_EQ(rendered.exit_code, 0) << rendered.output;
   const auto out = dir / "intrinsics-cam0.yaml";
   const ProgramRun r = run("calibrate intrinsics --camera cam0 --images " +
@@ -114,7 +114,7 @@ TEST(CalibrateCommand, ErrorsNameTheFileAndTheFix) {
   const ProgramRun no_marker =
       run("calibrate intrinsics --camera cam0 --images /tmp --board charuco:7x5 --square-mm 40");
   EXPECT_EQ(no_marker.exit_code, 2);
-  EXPECT_NE(no_marker.output.find("needs --marker-mm"), std::string::npos) << no_marker.output;
+  EXPECT_NE(no_marker.output.find("needs the marker size"), std::string::npos) << no_marker.output;
 
   const ProgramRun bad_dictionary =
       run("calibrate intrinsics --camera cam0 --images /tmp --board charuco:7x5 --square-mm 40 "
