@@ -2,10 +2,13 @@
 add_library(handgrid_daemon
   config/config_schema.cpp
   console/calibrate_capture.cpp
+  console/calibrate_command.cpp
+  console/calibrate_frame_tap.cpp
   console/command_interpreter.cpp
   console/console_session.cpp
   console/daemon_console.cpp
   console/line_editor.cpp
+  console/selftest_command.cpp
   daemon_setup.cpp
   health/health_monitor.cpp
   outputs/appliance_state_builder.cpp

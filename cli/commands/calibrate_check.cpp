@@ -88,6 +88,9 @@ int run_calibrate_check(const Arguments& args) {
       .option("image1", "IMAGE", "cam1's current view")
       .option("recording", "DIR", "take both views from a recording instead")
       .option("frame", "N", "frame of the recording", "0")
+      .option("device0", "PATH", "take cam0's view live from this V4L2 camera instead")
+      .option("device1", "PATH", "and cam1's from this one")
+      .option("mode", "MODE", "capture mode of the live cameras", "yuyv 640x480@30")
       .option("out-dir", "DIR", "folder for the annotated snapshots", ".")
       .option("origin-m", "X,Y,Z", "the board's first corner, as at calibration (movement check)")
       .option("yaw-deg", "DEG", "the board's yaw, as at calibration (movement check)", "0");

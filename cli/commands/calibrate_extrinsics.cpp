@@ -33,6 +33,9 @@ int run_calibrate_extrinsics(const Arguments& args) {
       .option("image1", "IMAGE", "cam1's view, taken without moving the board")
       .option("recording", "DIR", "take both views from a recording instead")
       .option("frame", "N", "frame of the recording", "0")
+      .option("device0", "PATH", "take cam0's view live from this V4L2 camera instead")
+      .option("device1", "PATH", "and cam1's from this one")
+      .option("mode", "MODE", "capture mode of the live cameras", "yuyv 640x480@30")
       .option("origin-m", "X,Y,Z", "the board's first corner in the desk frame, metres",
               std::nullopt, true)
       .option("yaw-deg", "DEG", "the board's x axis turned from the desk's x axis about z", "0")

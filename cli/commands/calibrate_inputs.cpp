@@ -2,15 +2,20 @@
 #include "cli/commands/calibrate_inputs.hpp"
 
 #include "algorithms/calibration/board_text.hpp"
+#include "daemon/console/calibrate_capture.hpp"
+#include "drivers/camera/v4l2/v4l2_camera.hpp"
 #include "formats/calibration_file.hpp"
 #include "formats/recording.hpp"
 
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -138,8 +143,55 @@ CameraIntrinsics read_intrinsics(const std::filesystem::path& file) {
   return intrinsics;
 }
 
+cv::Mat grab_live_frame(const std::string& device, const std::string& mode_text) {
+  const std::optional<drivers::CaptureMode> mode = drivers::parse_capture_mode(mode_text);
+  if (!mode) {
+    throw UsageError("--mode " + mode_text +
+                     ": expected FORMAT WIDTHxHEIGHT@FPS, e.g. \"yuyv 640x480@30\" (see "
+                     "`handgrid cams`)");
+  }
+  drivers::V4l2CameraConfig config;
+  config.device = device;
+  config.mode = *mode;
+  drivers::V4l2Camera camera(
+      config, [](const std::string& line) { std::cerr << "handgrid calibrate: " << line << "\n"; });
+  camera.start();
+  // The first second of frames: automatic exposure and white balance settle meanwhile.
+  const auto settled = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  drivers::CameraFrame frame;
+  cv::Mat image;
+  while (image.empty() || std::chrono::steady_clock::now() < settled) {
+    const drivers::CaptureStatus status = camera.next(frame, std::chrono::seconds(3));
+    if (status != drivers::CaptureStatus::frame) {
+      throw std::runtime_error(device + ": no frame within 3 s (check `handgrid cams " + device +
+                               "` lists it and offers --mode " + mode_text + ")");
+    }
+    cv::Mat gray;
+    if (!daemon::frame_to_gray(frame, gray)) {
+      throw std::runtime_error(device + ": delivers a pixel format calibration cannot read");
+    }
+    if (frame.format == drivers::PixelFormat::bgr24) {
+      image = frame.image.clone();
+    } else {
+      cv::cvtColor(gray, image, cv::COLOR_GRAY2BGR);
+    }
+  }
+  camera.stop();
+  return image;
+}
+
 std::vector<cv::Mat> frame_pair_from(const CommandLine& cli, std::vector<std::string>* names) {
   std::vector<cv::Mat> images;
+  if (cli.has("device0") || cli.has("device1")) {
+    if (!cli.has("device0") || !cli.has("device1")) {
+      throw UsageError("give both cameras: --device0 and --device1");
+    }
+    for (const char* option : {"device0", "device1"}) {
+      images.push_back(grab_live_frame(cli.get(option), cli.get("mode")));
+      if (names != nullptr) names->push_back(cli.get(option));
+    }
+    return images;
+  }
   if (cli.has("recording")) {
     if (cli.has("image0") || cli.has("image1")) {
       throw UsageError("give either --recording or --image0/--image1, not both");

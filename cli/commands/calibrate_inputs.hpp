@@ -39,7 +39,11 @@ struct CameraIntrinsics {
 void write_intrinsics(const std::filesystem::path& file, const CameraIntrinsics& intrinsics);
 CameraIntrinsics read_intrinsics(const std::filesystem::path& file);
 
-// Both cameras' images of one instant: --image0/--image1, or --recording DIR with --frame N.
+// One BGR frame of a live V4L2 camera, taken after a second of streaming (exposure settled).
+cv::Mat grab_live_frame(const std::string& device, const std::string& mode);
+
+// Both cameras' images of one instant: --image0/--image1, --recording DIR with --frame N, or
+// --device0/--device1 (live, with --mode).
 std::vector<cv::Mat> frame_pair_from(const CommandLine& cli, std::vector<std::string>* names);
 
 // Writes beside the target and renames over it, so a failed run never leaves half a file.

@@ -22,3 +22,9 @@ handgrid_add_test(handgrid_calibration_live_tests
   SOURCES calibration_live_test.cpp
   LIBS handgrid_daemon handgrid_sim_render
 )
+
+# The serial console's calibrate and selftest commands, fed rendered frames through the frame tap.
+handgrid_add_test(handgrid_calibration_console_tests
+  SOURCES calibration_console_test.cpp
+  LIBS handgrid_daemon handgrid_sim_render
+)
