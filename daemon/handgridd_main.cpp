@@ -95,12 +95,13 @@ int run(const std::vector<std::string>& args) {
 
   handgrid::daemon::PipelineOptions options;
   options.max_pairs = static_cast<std::uint64_t>(cli.get_int("pairs", 0, 1'000'000'000));
+  options.frame_tap = std::make_shared<handgrid::daemon::FrameTap>(2);
   auto pipeline = handgrid::daemon::make_pipeline(config, options);
   std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
             << "handgridd: tracking; Ctrl-C stops" << std::endl;
   handgrid::daemon::OutputsRunner outputs(config, pipeline.recognising);
   outputs.start();
-  handgrid::daemon::DaemonConsole console(config, outputs);
+  handgrid::daemon::DaemonConsole console(config, outputs, options.frame_tap);
   console.start();
   pipeline.pipeline->start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units

@@ -22,8 +22,8 @@ int run_calibrate_simulate(const Arguments& args) {
       "DIR/cam1/ hold a 9x6 board with 25 mm squares held in the air at varied poses,\n"
       "DIR/desk/cam0.png and cam1.png the 9x6 board with 40 mm squares lying on the desk,\n"
       "DIR/truth.yaml the true calibration. Prints the calibrate commands to run on them.\n"
-      "With --board charuco:COLSxROWS both boards are ChArUco boards instead (the desk one\n"
-      "with 40 mm squares and markers in the same proportion as the air board's).");
+      "With --board charuco:COLSxROWS both boards are ChArUco boards instead, the desk one\n"
+      "of 6x5 squares of 70 mm with 52 mm markers of the same dictionary.");
   cli.option("out", "DIR", "folder to create", std::nullopt, true)
       .option("views", "N", "board views per camera", "18")
       .option("seed", "N", "board poses and sensor noise", "1")
@@ -67,7 +67,14 @@ int run_calibrate_simulate(const Arguments& args) {
   }
   sim::ChessboardTarget desk_board = air_board;
   desk_board.square_m = 0.04;
-  desk_board.marker_m = board.marker_m * desk_board.square_m / board.square_m;
+  if (board.kind == calibration::BoardKind::charuco) {
+    // The cameras see the desk from 1.2-1.5 m at a grazing angle; ArUco needs about 3 px per
+    // marker cell, which takes an A2 sheet of 6x5 squares of 70 mm with 52 mm markers.
+    desk_board.inner_cols = 5;
+    desk_board.inner_rows = 4;
+    desk_board.square_m = 0.07;
+    desk_board.marker_m = 0.052;
+  }
   const sim::BoardPose desk = sim::desk_board_pose(layout, desk_board);
   std::filesystem::create_directories(out / "desk");
   for (int camera = 0; camera < 2; ++camera) {
@@ -85,8 +92,7 @@ int run_calibrate_simulate(const Arguments& args) {
   std::string board_options;
   if (board.kind == calibration::BoardKind::charuco) {
     char text[160];
-    std::snprintf(text, sizeof text, " --board %s --marker-mm %.1f --dictionary %s",
-                  cli.get("board").c_str(), desk_board.marker_m * 1000.0,
+    std::snprintf(text, sizeof text, " --board charuco:6x5 --marker-mm 52 --dictionary %s",
                   calibration::charuco_dictionary_name(board.dictionary).c_str());
     board_options = text;
   }
@@ -107,8 +113,9 @@ int run_calibrate_simulate(const Arguments& args) {
             << "/intrinsics-cam1.yaml" << air_options << "\n"
             << "  handgrid calibrate extrinsics --intrinsics0 " << d
             << "/intrinsics-cam0.yaml --intrinsics1 " << d << "/intrinsics-cam1.yaml --image0 " << d
-            << "/desk/cam0.png --image1 " << d << "/desk/cam1.png --square-mm 40" << board_options
-            << " --origin-m " << origin << " --out " << d << "/calibration.yaml\n";
+            << "/desk/cam0.png --image1 " << d << "/desk/cam1.png --square-mm "
+            << desk_board.square_m * 1000.0 << board_options << " --origin-m " << origin
+            << " --out " << d << "/calibration.yaml\n";
   return 0;
 }
 

@@ -38,6 +38,19 @@ struct CalibrationWork {
   std::unique_ptr<drivers::Camera> camera;
   std::unique_ptr<LiveIntrinsicCapture> capture;
   int capture_camera = -1;
+  int capture_generation = 0;
+};
+
+// Owned by a capture's stream: when the console drops the stream (a key pressed), the capture
+// ends with it and stops the daemon copying frames for it. A later capture is left alone.
+struct CaptureGuard {
+  std::shared_ptr<CalibrationWork> work;
+  int generation = 0;
+  ~CaptureGuard() {
+    if (work->capture_generation != generation) return;
+    work->capture.reset();
+    work->camera.reset();
+  }
 };
 
 ConsoleReply text(std::string t) { return ConsoleReply{std::move(t), {}}; }
@@ -113,10 +126,11 @@ ConsoleReply start_intrinsics(const std::shared_ptr<CalibrationWork>& work,
   work->camera = work->setup.frames->watch(static_cast<std::size_t>(camera));
   work->capture = std::make_unique<LiveIntrinsicCapture>(*work->camera, board, options);
   work->capture_camera = camera;
+  auto guard = std::make_shared<CaptureGuard>(CaptureGuard{work, ++work->capture_generation});
   ConsoleReply reply;
   reply.text = "capturing " + args[2] + ": hold the board still in one place after another, " +
                "tilted, into every corner of the image (any key stops)\n";
-  reply.stream = [work]() -> std::string {
+  reply.stream = [work, guard]() -> std::string {
     if (!work->capture) return "";
     const auto budget_end = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
     std::optional<LiveCaptureEnd> end;

@@ -1,6 +1,8 @@
 #include "daemon/console/daemon_console.hpp"
 
+#include "daemon/console/calibrate_command.hpp"
 #include "daemon/console/console_session.hpp"
+#include "daemon/console/selftest_command.hpp"
 #include "daemon/health/health_monitor.hpp"
 
 #include <unistd.h>
@@ -127,11 +129,14 @@ void add_daemon_commands(CommandInterpreter& interpreter, const DaemonConfig& co
                    }});
 }
 
-DaemonConsole::DaemonConsole(const DaemonConfig& config, const OutputsRunner& outputs)
+DaemonConsole::DaemonConsole(const DaemonConfig& config, const OutputsRunner& outputs,
+                             std::shared_ptr<FrameTap> frames)
     : config_(config), interpreter_(config.console_pin) {
   add_daemon_commands(
       interpreter_, config_, [&outputs] { return outputs.report(); },
       std::chrono::steady_clock::now());
+  add_calibrate_command(interpreter_, {frames, calibration_file_of(config_), {}, {}});
+  add_selftest_command(interpreter_, config_, {frames, calibration_file_of(config_), {}});
 }
 
 DaemonConsole::~DaemonConsole() { stop(); }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/console/calibrate_frame_tap.hpp"
 #include "daemon/console/command_interpreter.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
 
@@ -23,7 +24,9 @@ void add_daemon_commands(CommandInterpreter& interpreter, const DaemonConfig& co
 
 class DaemonConsole {
  public:
-  DaemonConsole(const DaemonConfig& config, const OutputsRunner& outputs);
+  // frames: the cameras for `calibrate` and `selftest`; without it they only report.
+  DaemonConsole(const DaemonConfig& config, const OutputsRunner& outputs,
+                std::shared_ptr<FrameTap> frames = nullptr);
   ~DaemonConsole();
   DaemonConsole(const DaemonConsole&) = delete;
   DaemonConsole& operator=(const DaemonConsole&) = delete;

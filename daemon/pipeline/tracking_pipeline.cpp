@@ -106,6 +106,7 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
         lost = false;
         backoff.reset();
       }
+      if (options_.frame_tap) options_.frame_tap->publish(camera_index, frame);
       if (!queues_[camera_index]->push({std::move(frame), false}, when_full)) return;
       frame = {};
     } else if (status == drivers::CaptureStatus::finished) {

@@ -5,6 +5,7 @@
 #include "algorithms/geometry/camera_model.hpp"
 #include "algorithms/recognition/workflow_decoding.hpp"
 #include "algorithms/tracker/hand_tracker.hpp"
+#include "daemon/console/calibrate_frame_tap.hpp"
 #include "daemon/pipeline/frame_queue.hpp"
 #include "daemon/pipeline/pipeline_snapshot.hpp"
 #include "daemon/pipeline/snapshot_buffer.hpp"
@@ -21,6 +22,8 @@ namespace handgrid::daemon {
 struct PipelineOptions {
   std::int64_t pairing_tolerance_us = 8333;
   std::uint64_t max_pairs = 0;  // stop after this many pairs; 0 runs until stop()
+  // Copies of the frames for the console's calibrate and selftest commands; may be null.
+  std::shared_ptr<FrameTap> frame_tap;
 };
 
 // Recognition of the assembly steps from the tracked positions; absent when it is off.
