@@ -47,7 +47,7 @@ struct CaptureGuard {
   std::shared_ptr<CalibrationWork> work;
   int generation = 0;
   ~CaptureGuard() {
-    if (work->capture_generation != generation) return;
+    if (!work || work->capture_generation != generation) return;
     work->capture.reset();
     work->camera.reset();
   }
@@ -126,7 +126,10 @@ ConsoleReply start_intrinsics(const std::shared_ptr<CalibrationWork>& work,
   work->camera = work->setup.frames->watch(static_cast<std::size_t>(camera));
   work->capture = std::make_unique<LiveIntrinsicCapture>(*work->camera, board, options);
   work->capture_camera = camera;
-  auto guard = std::make_shared<CaptureGuard>(CaptureGuard{work, ++work->capture_generation});
+  // Built in place: a temporary guard's destructor would end the capture at once.
+  auto guard = std::make_shared<CaptureGuard>();
+  guard->work = work;
+  guard->generation = ++work->capture_generation;
   ConsoleReply reply;
   reply.text = "capturing " + args[2] + ": hold the board still in one place after another, " +
                "tilted, into every corner of the image (any key stops)\n";
