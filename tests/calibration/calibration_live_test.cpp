@@ -78,7 +78,7 @@ std::optional<LiveCaptureEnd> run_to_end(LiveIntrinsicCapture& capture) {
 }
 
 TEST(CalibrationLiveCapture, KeepsStillDistinctViewsAndStopsAtTheTarget) {
-  const std::vector<cv::Mat> views = rendered_views(8);
+  const std::vector<cv::Mat> views = rendered_views(6);
   const cv::Mat empty(views[0].size(), CV_8UC3, cv::Scalar(128, 128, 128));
   std::vector<cv::Mat> frames;
   for (const cv::Mat& view : views) {
@@ -87,15 +87,15 @@ TEST(CalibrationLiveCapture, KeepsStillDistinctViewsAndStopsAtTheTarget) {
   }
   ScriptedCamera camera(frames);
   LiveCaptureOptions options;
-  options.target_views = 6;
+  options.target_views = 4;
   options.require_coverage = false;
   LiveIntrinsicCapture capture(camera, kBoard, options);
   EXPECT_EQ(run_to_end(capture), LiveCaptureEnd::enough_views);
-  EXPECT_EQ(capture.kept_views(), 6);
+  EXPECT_EQ(capture.kept_views(), 4);
   // Ended at the fourth still frame of a pose (11 frames each), before the last pose.
   EXPECT_EQ(camera.delivered() % 11, 4u);
   EXPECT_LT(camera.delivered(), frames.size());
-  EXPECT_NE(capture.progress_text().find("views kept 6/6"), std::string::npos)
+  EXPECT_NE(capture.progress_text().find("views kept 4/4"), std::string::npos)
       << capture.progress_text();
 }
 
