@@ -2,12 +2,16 @@
 add_library(handgrid_daemon
   config/config_schema.cpp
   config/live_config.cpp
+  console/calibrate_capture.cpp
+  console/calibrate_command.cpp
+  console/calibrate_frame_tap.cpp
   console/command_interpreter.cpp
   console/console_session.cpp
   console/daemon_console.cpp
   console/grid_command.cpp
   console/line_editor.cpp
   console/record_command.cpp
+  console/selftest_command.cpp
   daemon_setup.cpp
   log/daemon_log.cpp
   health/health_monitor.cpp
@@ -22,7 +26,7 @@ handgrid_target_defaults(handgrid_daemon)
 target_compile_definitions(handgrid_daemon PRIVATE HANDGRID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handgrid_daemon PUBLIC handgrid_base handgrid_drivers handgrid_drivers_modbus
                       handgrid_can handgrid_drivers_gpio handgrid_tracker
-                      handgrid_recognition handgrid_formats
+                      handgrid_recognition handgrid_formats handgrid_calibration
                       yaml-cpp Threads::Threads)
 
 add_executable(handgridd handgridd_main.cpp)

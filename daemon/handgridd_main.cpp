@@ -102,6 +102,7 @@ int run(const std::vector<std::string>& args) {
   namespace d = handgrid::daemon;
   d::PipelineOptions options;
   options.max_pairs = static_cast<std::uint64_t>(cli.get_int("pairs", 0, 1'000'000'000));
+  options.frame_tap = std::make_shared<d::FrameTap>(2);
   auto pipeline = d::make_pipeline(config, options);
   std::cout << "handgridd " << HANDGRID_VERSION << ": " << pipeline.description << "\n"
             << "handgridd: tracking; Ctrl-C stops, SIGHUP reloads the configuration" << std::endl;
@@ -119,7 +120,7 @@ int run(const std::vector<std::string>& args) {
       },
       [&outputs](bool rejected) { outputs.set_config_rejected(rejected); });
   outputs.start();
-  d::DaemonConsole console(live, outputs);
+  d::DaemonConsole console(live, outputs, options.frame_tap);
   console.add_command(d::record_command(*tracking.recorder()));
   console.start();
   tracking.start();

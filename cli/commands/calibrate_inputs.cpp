@@ -1,33 +1,53 @@
 // File handling of the calibrate subcommands; the computation is in algorithms/calibration.
 #include "cli/commands/calibrate_inputs.hpp"
 
+#include "algorithms/calibration/board_text.hpp"
+#include "daemon/console/calibrate_capture.hpp"
+#include "drivers/camera/v4l2/v4l2_camera.hpp"
 #include "formats/calibration_file.hpp"
 #include "formats/recording.hpp"
 
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 namespace handgrid::cli {
 
 calibration::BoardSpec board_from(const CommandLine& cli) {
-  const std::string text = cli.get("board");
-  calibration::BoardSpec board;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> board.inner_cols >> x >> board.inner_rows) || (x != 'x' && x != 'X') || !in.eof() ||
-      board.inner_cols < 3 || board.inner_rows < 3 || board.inner_cols == board.inner_rows) {
-    throw UsageError("--board " + text +
-                     ": expected the inner-corner count as COLSxROWS, e.g. 9x6 for a board of "
-                     "10x7 squares (at least 3 each way, and different so its rotation is known)");
+  calibration::BoardText text;
+  text.board = cli.get("board");
+  text.square_mm = cli.get_double("square-mm", 2.0, 500.0);
+  if (cli.has("marker-mm")) text.marker_mm = cli.get_double("marker-mm", 1.0, 500.0);
+  text.dictionary = cli.get("dictionary");
+  std::string error;
+  const calibration::BoardSpec board = calibration::board_from_text(text, error);
+  // Name the options as the integrator typed them.
+  for (const auto& [word, option] : {std::pair<std::string, std::string>{"board ", "--board "},
+                                     {"square size ", "--square-mm "},
+                                     {"marker size ", "--marker-mm "},
+                                     {"dictionary ", "--dictionary "}}) {
+    if (error.rfind(word, 0) == 0) error = option + error.substr(word.size());
   }
-  board.square_m = cli.get_double("square-mm", 2.0, 500.0) / 1000.0;
+  if (!error.empty()) throw UsageError(error);
   return board;
+}
+
+void add_board_options(CommandLine& cli, const char* default_square_mm) {
+  cli.option("board", "SPEC",
+             "the target: COLSxROWS inner corners of a chessboard, or charuco:COLSxROWS squares "
+             "of a ChArUco board",
+             "9x6")
+      .option("square-mm", "MM", "side of one printed square, measured", default_square_mm)
+      .option("marker-mm", "MM", "ChArUco: side of one printed marker, measured")
+      .option("dictionary", "NAME", "ChArUco: the boards' ArUco dictionary", "DICT_5X5_100");
 }
 
 calibration::DeskBoardPlacement placement_from(const CommandLine& cli) {
@@ -123,8 +143,55 @@ CameraIntrinsics read_intrinsics(const std::filesystem::path& file) {
   return intrinsics;
 }
 
+cv::Mat grab_live_frame(const std::string& device, const std::string& mode_text) {
+  const std::optional<drivers::CaptureMode> mode = drivers::parse_capture_mode(mode_text);
+  if (!mode) {
+    throw UsageError("--mode " + mode_text +
+                     ": expected FORMAT WIDTHxHEIGHT@FPS, e.g. \"yuyv 640x480@30\" (see "
+                     "`handgrid cams`)");
+  }
+  drivers::V4l2CameraConfig config;
+  config.device = device;
+  config.mode = *mode;
+  drivers::V4l2Camera camera(
+      config, [](const std::string& line) { std::cerr << "handgrid calibrate: " << line << "\n"; });
+  camera.start();
+  // The first second of frames: automatic exposure and white balance settle meanwhile.
+  const auto settled = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  drivers::CameraFrame frame;
+  cv::Mat image;
+  while (image.empty() || std::chrono::steady_clock::now() < settled) {
+    const drivers::CaptureStatus status = camera.next(frame, std::chrono::seconds(3));
+    if (status != drivers::CaptureStatus::frame) {
+      throw std::runtime_error(device + ": no frame within 3 s (check `handgrid cams " + device +
+                               "` lists it and offers --mode " + mode_text + ")");
+    }
+    cv::Mat gray;
+    if (!daemon::frame_to_gray(frame, gray)) {
+      throw std::runtime_error(device + ": delivers a pixel format calibration cannot read");
+    }
+    if (frame.format == drivers::PixelFormat::bgr24) {
+      image = frame.image.clone();
+    } else {
+      cv::cvtColor(gray, image, cv::COLOR_GRAY2BGR);
+    }
+  }
+  camera.stop();
+  return image;
+}
+
 std::vector<cv::Mat> frame_pair_from(const CommandLine& cli, std::vector<std::string>* names) {
   std::vector<cv::Mat> images;
+  if (cli.has("device0") || cli.has("device1")) {
+    if (!cli.has("device0") || !cli.has("device1")) {
+      throw UsageError("give both cameras: --device0 and --device1");
+    }
+    for (const char* option : {"device0", "device1"}) {
+      images.push_back(grab_live_frame(cli.get(option), cli.get("mode")));
+      if (names != nullptr) names->push_back(cli.get(option));
+    }
+    return images;
+  }
   if (cli.has("recording")) {
     if (cli.has("image0") || cli.has("image1")) {
       throw UsageError("give either --recording or --image0/--image1, not both");

@@ -15,8 +15,11 @@
 
 namespace handgrid::cli {
 
-// "9x6" inner corners plus --square-mm; throws UsageError naming the option.
+// --board "9x6" (inner corners) plus --square-mm, or "charuco:10x7" (squares) plus --square-mm,
+// --marker-mm and --dictionary; throws UsageError naming the option.
 calibration::BoardSpec board_from(const CommandLine& cli);
+// Declares the options board_from() reads.
+void add_board_options(CommandLine& cli, const char* default_square_mm);
 // --origin-m X,Y,Z and --yaw-deg.
 calibration::DeskBoardPlacement placement_from(const CommandLine& cli);
 
@@ -36,7 +39,11 @@ struct CameraIntrinsics {
 void write_intrinsics(const std::filesystem::path& file, const CameraIntrinsics& intrinsics);
 CameraIntrinsics read_intrinsics(const std::filesystem::path& file);
 
-// Both cameras' images of one instant: --image0/--image1, or --recording DIR with --frame N.
+// One BGR frame of a live V4L2 camera, taken after a second of streaming (exposure settled).
+cv::Mat grab_live_frame(const std::string& device, const std::string& mode);
+
+// Both cameras' images of one instant: --image0/--image1, --recording DIR with --frame N, or
+// --device0/--device1 (live, with --mode).
 std::vector<cv::Mat> frame_pair_from(const CommandLine& cli, std::vector<std::string>* names);
 
 // Writes beside the target and renames over it, so a failed run never leaves half a file.

@@ -1,7 +1,9 @@
 #include "daemon/console/daemon_console.hpp"
 
+#include "daemon/console/calibrate_command.hpp"
 #include "daemon/console/console_session.hpp"
 #include "daemon/console/grid_command.hpp"
+#include "daemon/console/selftest_command.hpp"
 #include "daemon/health/health_monitor.hpp"
 #include "daemon/log/daemon_log.hpp"
 
@@ -201,7 +203,8 @@ void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& 
   }
 }
 
-DaemonConsole::DaemonConsole(LiveConfig& config, OutputsRunner& outputs)
+DaemonConsole::DaemonConsole(LiveConfig& config, OutputsRunner& outputs,
+                             std::shared_ptr<FrameTap> frames)
     : config_(config.started()),
       interpreter_(
           std::function<std::string()>([&config] { return config.applied()->console_pin; })) {
@@ -211,6 +214,8 @@ DaemonConsole::DaemonConsole(LiveConfig& config, OutputsRunner& outputs)
   context.reset_steps = [&outputs] { outputs.reset_steps(); };
   context.started = std::chrono::steady_clock::now();
   add_daemon_commands(interpreter_, context);
+  add_calibrate_command(interpreter_, {frames, calibration_file_of(config_), {}, {}});
+  add_selftest_command(interpreter_, config_, {frames, calibration_file_of(config_), {}});
 }
 
 DaemonConsole::~DaemonConsole() { stop(); }

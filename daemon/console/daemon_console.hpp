@@ -6,6 +6,7 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/config/live_config.hpp"
+#include "daemon/console/calibrate_frame_tap.hpp"
 #include "daemon/console/command_interpreter.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
 
@@ -31,8 +32,10 @@ void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& 
 
 class DaemonConsole {
  public:
-  // Serves the started configuration's console.device; the PIN follows reloads.
-  DaemonConsole(LiveConfig& config, OutputsRunner& outputs);
+  // Serves the started configuration's console.device; the PIN follows reloads. frames: the
+  // cameras for `calibrate` and `selftest`; without it they only report.
+  DaemonConsole(LiveConfig& config, OutputsRunner& outputs,
+                std::shared_ptr<FrameTap> frames = nullptr);
   ~DaemonConsole();
   DaemonConsole(const DaemonConsole&) = delete;
   DaemonConsole& operator=(const DaemonConsole&) = delete;

@@ -153,6 +153,7 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
         }
         primed = true;
       }
+      if (options_.frame_tap) options_.frame_tap->publish(camera_index, frame);
       // A frame the full queue dropped comes back, to be decoded into again.
       QueuedFrame displaced;
       if (!queues_[camera_index]->push({std::move(frame), false}, when_full, &displaced)) return;
