@@ -10,6 +10,7 @@ add_executable(handgrid
   commands/track.cpp
   commands/evaluate_tracking.cpp
   commands/skin_mask.cpp
+  commands/calibrate_skin.cpp
   commands/bench.cpp
   commands/train.cpp
   commands/evaluate.cpp

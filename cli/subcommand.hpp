@@ -21,6 +21,7 @@ int run_simulate_trajectories(const Arguments& args);
 int run_track(const Arguments& args);
 int run_evaluate_tracking(const Arguments& args);
 int run_skin_mask(const Arguments& args);
+int run_calibrate_skin(const Arguments& args);
 int run_bench(const Arguments& args);
 int run_train(const Arguments& args);
 int run_evaluate(const Arguments& args);

@@ -13,6 +13,8 @@ const std::vector<Subcommand>& subcommands() {
       {"track", "run the hand tracker on a recording and write track.csv", run_track},
       {"evaluate-tracking", "tracking accuracy against a recording's truth", run_evaluate_tracking},
       {"skin-mask", "the skin segmentation of one still image, as a binary PNG", run_skin_mask},
+      {"calibrate-skin", "learn the skin model from a recording with known hand positions",
+       run_calibrate_skin},
       {"bench", "time the tracker stages against a plain OpenCV float reference", run_bench},
       {"train", "train the assembly-step recogniser on a labelled trajectory dataset", run_train},
       {"evaluate", "cross-validate the recogniser by subject: accuracy, confusion, plot",

@@ -67,6 +67,15 @@ tracker:
   skin_threshold: 0.4
   # Cells whose likelihood is below this global prior are not hand candidates.
   cell_prior: 0.05
+  # Skin model learned by `handgrid calibrate-skin`, relative to this file. Empty: the built-in
+  # model of light to dark skin under indoor light.
+  skin_model: ""
+  # Where the worker's arms start (shoulders), world frame, metres: each hand is the end of its
+  # arm's skin farthest from its shoulder.
+  left_shoulder_m: [0.66, -0.25, 0.35]
+  right_shoulder_m: [1.04, -0.25, 0.35]
+  # Added to every reported hand position: from where the hand cube fits the skin to the palm.
+  palm_offset_m: [0.003, 0.012, 0.008]
 
 recognition:
   # Recognise both hands' assembly steps from the tracked positions.

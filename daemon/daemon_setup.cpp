@@ -6,6 +6,7 @@
 #include "drivers/camera/v4l2/v4l2_camera.hpp"
 #include "formats/calibration_file.hpp"
 #include "formats/model_file.hpp"
+#include "formats/skin_model_file.hpp"
 
 #include <filesystem>
 #include <sstream>
@@ -35,7 +36,15 @@ tracker::TrackerConfig tracker_config_from(const DaemonConfig& config) {
   t.scale_level = config.scale_level;
   t.skin_threshold = static_cast<float>(config.skin_threshold);
   t.cell_prior = static_cast<float>(config.cell_prior);
+  t.left_shoulder_m = config.left_shoulder_m;
+  t.right_shoulder_m = config.right_shoulder_m;
+  t.palm_offset_m = config.palm_offset_m;
   return t;
+}
+
+tracker::SkinModel skin_model_from(const DaemonConfig& config) {
+  if (config.skin_model.empty()) return tracker::SkinModel::default_model();
+  return formats::read_skin_model(config.skin_model);
 }
 
 namespace {
@@ -149,7 +158,7 @@ RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions&
   running.recognising = recognition.model != nullptr;
   running.pipeline = std::make_unique<TrackingPipeline>(
       std::move(cameras.cameras), cameras.calibration, tracker_config_from(config),
-      pipeline_options, std::move(recognition));
+      pipeline_options, std::move(recognition), skin_model_from(config));
   running.description = description.str();
   return running;
 }

@@ -22,5 +22,7 @@ struct RunningPipeline {
 RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions& options);
 
 tracker::TrackerConfig tracker_config_from(const DaemonConfig& config);
+// tracker.skin_model read from its file (a FormatError names it), or the built-in model.
+tracker::SkinModel skin_model_from(const DaemonConfig& config);
 
 }  // namespace handgrid::daemon

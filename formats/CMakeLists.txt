@@ -12,6 +12,7 @@ add_library(handgrid_formats STATIC
   number_text.cpp
   recording.cpp
   recording_info_file.cpp
+  skin_model_file.cpp
   text_file.cpp
   track_file.cpp
   trajectory_dataset.cpp
@@ -24,3 +25,5 @@ target_link_libraries(handgrid_formats PUBLIC handgrid_algorithms opencv_core op
                       yaml-cpp)
 # Model and grammar files (model_file.cpp, grammar_file.cpp) hold the recogniser's types.
 target_link_libraries(handgrid_formats PUBLIC handgrid_recognition)
+# Skin model files (skin_model_file.cpp) hold the tracker's histogram.
+target_link_libraries(handgrid_formats PUBLIC handgrid_tracker)

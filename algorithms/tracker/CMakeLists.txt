@@ -5,6 +5,7 @@ add_library(handgrid_tracker STATIC
   scale_space.cpp
   screen_rectangles.cpp
   skin_model.cpp
+  skin_calibration.cpp
   occupancy_likelihood.cpp
   skin_lookup.cpp
   image_format.cpp

@@ -65,6 +65,7 @@ int run_evaluate_tracking(const Arguments& args) {
       .option("track", "FILE", "an existing track.csv of the (single) recording instead")
       .flag("json", "print one JSON line with the totals instead of the table");
   add_pipeline_flags(cli);
+  add_skin_model_option(cli);
   Arguments dirs, options;
   split_arguments(args, dirs, options);
   if (!cli.parse(options)) return 0;
@@ -75,6 +76,7 @@ int run_evaluate_tracking(const Arguments& args) {
   tracker::TrackerConfig config =
       tracker_config_for(cli.has("config") ? cli.get("config") : std::string());
   apply_pipeline_flags(cli, config);
+  const tracker::SkinModel skin = skin_model_for(cli);
   const bool json = cli.get_flag("json");
 
   tracker::TrackingAccuracyAccumulator total(config.grid);
@@ -84,8 +86,9 @@ int run_evaluate_tracking(const Arguments& args) {
       throw UsageError("handgrid evaluate-tracking: " + dir + " has no truth.csv");
     }
     const std::vector<formats::TrackRow> track =
-        cli.has("track") ? formats::read_track(cli.get("track"))
-                         : track_recording(recording, config, "handgrid evaluate-tracking " + dir);
+        cli.has("track")
+            ? formats::read_track(cli.get("track"))
+            : track_recording(recording, config, skin, "handgrid evaluate-tracking " + dir);
     tracker::TrackingAccuracyAccumulator one(config.grid);
     add_to_accuracy(recording.truth(), track, one);
     add_to_accuracy(recording.truth(), track, total);

@@ -4,6 +4,7 @@
 #include "cli/progress_line.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/daemon_setup.hpp"
+#include "formats/skin_model_file.hpp"
 
 #include <map>
 
@@ -12,6 +13,17 @@ namespace handgrid::cli {
 tracker::TrackerConfig tracker_config_for(const std::string& config_file) {
   if (config_file.empty()) return tracker::TrackerConfig{};
   return daemon::tracker_config_from(daemon::load_config(config_file));
+}
+
+CommandLine& add_skin_model_option(CommandLine& cli) {
+  return cli.option("skin-model", "FILE",
+                    "skin model file (handgrid calibrate-skin) instead of the configuration's");
+}
+
+tracker::SkinModel skin_model_for(const CommandLine& cli) {
+  if (cli.has("skin-model")) return formats::read_skin_model(cli.get("skin-model"));
+  if (cli.has("config")) return daemon::skin_model_from(daemon::load_config(cli.get("config")));
+  return tracker::SkinModel::default_model();
 }
 
 CommandLine& add_pipeline_flags(CommandLine& cli) {
@@ -31,10 +43,10 @@ void apply_pipeline_flags(const CommandLine& cli, tracker::TrackerConfig& config
 
 std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& recording,
                                                const tracker::TrackerConfig& config,
+                                               const tracker::SkinModel& skin,
                                                const std::string& task,
                                                const TrackedFrameSink& sink) {
-  tracker::HandTracker tracker(recording.calibration(), config,
-                               tracker::SkinModel::default_model());
+  tracker::HandTracker tracker(recording.calibration(), config, skin);
   const auto& frames = recording.frames();
   const std::size_t cameras = recording.info().cameras.size();
   std::vector<formats::TrackRow> rows;

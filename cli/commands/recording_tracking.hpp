@@ -16,6 +16,11 @@ namespace handgrid::cli {
 // The tracker settings of a handgridd configuration file; the built-in defaults when empty.
 tracker::TrackerConfig tracker_config_for(const std::string& config_file);
 
+// --skin-model FILE: a skin model learned by handgrid calibrate-skin.
+CommandLine& add_skin_model_option(CommandLine& cli);
+// --skin-model when given, else the tracker.skin_model of --config, else the built-in model.
+tracker::SkinModel skin_model_for(const CommandLine& cli);
+
 // --fixed-point and --float-reference: which pipeline runs, over the configuration's choice.
 CommandLine& add_pipeline_flags(CommandLine& cli);
 // Throws UsageError when both are given.
@@ -30,6 +35,7 @@ using TrackedFrameSink =
 // One track.csv row per frame pair of the recording, with a progress line named `task`.
 std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& recording,
                                                const tracker::TrackerConfig& config,
+                                               const tracker::SkinModel& skin,
                                                const std::string& task,
                                                const TrackedFrameSink& sink = {});
 

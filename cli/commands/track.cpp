@@ -24,12 +24,14 @@ int run_track(const Arguments& args) {
       .option("config", "FILE", "handgridd configuration whose tracker keys to use")
       .option("annotate", "OUTDIR", "folder to write annotated frame pairs into (created)");
   add_pipeline_flags(cli);
+  add_skin_model_option(cli);
   if (!cli.parse(args)) return 0;
 
   const formats::RecordingReader recording = formats::RecordingReader::open(cli.get("DIR"));
   tracker::TrackerConfig config =
       tracker_config_for(cli.has("config") ? cli.get("config") : std::string());
   apply_pipeline_flags(cli, config);
+  const tracker::SkinModel skin = skin_model_for(cli);
   TrackedFrameSink sink;
   if (cli.has("annotate")) {
     const std::filesystem::path out_dir = cli.get("annotate");
@@ -46,7 +48,7 @@ int run_track(const Arguments& args) {
     };
   }
   const std::vector<formats::TrackRow> rows =
-      track_recording(recording, config, "handgrid track", sink);
+      track_recording(recording, config, skin, "handgrid track", sink);
   formats::write_track(cli.get("out"), rows);
   std::cout << "handgrid track: wrote " << rows.size() << " rows to " << cli.get("out") << "\n";
   return 0;

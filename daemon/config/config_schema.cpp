@@ -282,6 +282,51 @@ const std::vector<KeySpec>& declared_keys() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.cell_prior = n.as<double>();
        }},
+      {"tracker.skin_model",
+       KeyType::path,
+       "(built-in model)",
+       0,
+       0,
+       {},
+       "Skin model file learned by handgrid calibrate-skin (docs/skin-model.md), relative to "
+       "this file. Empty: the built-in model of light to dark skin under indoor light.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path& base) {
+         const auto text = n.as<std::string>();
+         c.skin_model = text.empty() ? std::filesystem::path() : base / text;
+       }},
+      {"tracker.left_shoulder_m",
+       KeyType::vec3,
+       "[0.66, -0.25, 0.35]",
+       -10,
+       10,
+       {},
+       "Where the worker's left arm starts, world frame, metres: the hand is taken at the end of "
+       "the arm's skin farthest from it. The default is a worker seated at the desk's front "
+       "edge, centred on x = 0.85 m.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.left_shoulder_m = {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()};
+       }},
+      {"tracker.right_shoulder_m",
+       KeyType::vec3,
+       "[1.04, -0.25, 0.35]",
+       -10,
+       10,
+       {},
+       "Where the worker's right arm starts, world frame, metres (see tracker.left_shoulder_m).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.right_shoulder_m = {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()};
+       }},
+      {"tracker.palm_offset_m",
+       KeyType::vec3,
+       "[0.003, 0.012, 0.008]",
+       -0.1,
+       0.1,
+       {},
+       "Added to every reported hand position, world frame, metres: from where the hand cube "
+       "fits the skin (pulled back along the wrist) to the palm centre (docs/accuracy.md).",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.palm_offset_m = {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()};
+       }},
       {"recognition.enabled",
        KeyType::boolean,
        "true",

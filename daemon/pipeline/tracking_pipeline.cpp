@@ -42,9 +42,10 @@ void copy_hand(const tracker::HandEstimate& hand, HandSnapshot& out) {
 TrackingPipeline::TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras,
                                    const RigCalibration& rig,
                                    const tracker::TrackerConfig& tracker_config,
-                                   PipelineOptions options, RecognitionSetup recognition)
+                                   PipelineOptions options, RecognitionSetup recognition,
+                                   std::optional<tracker::SkinModel> skin)
     : cameras_(std::move(cameras)),
-      tracker_(rig, tracker_config, tracker::SkinModel::default_model()),
+      tracker_(rig, tracker_config, skin ? std::move(*skin) : tracker::SkinModel::default_model()),
       options_(options),
       recognition_(std::move(recognition)) {
   if (recognition_.model) {

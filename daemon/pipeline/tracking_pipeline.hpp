@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -34,7 +35,8 @@ class TrackingPipeline {
  public:
   TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras, const RigCalibration& rig,
                    const tracker::TrackerConfig& tracker_config, PipelineOptions options,
-                   RecognitionSetup recognition = {});
+                   RecognitionSetup recognition = {},
+                   std::optional<tracker::SkinModel> skin = std::nullopt);  // none: built-in
   ~TrackingPipeline();
   TrackingPipeline(const TrackingPipeline&) = delete;
   TrackingPipeline& operator=(const TrackingPipeline&) = delete;
