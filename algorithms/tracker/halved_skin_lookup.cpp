@@ -1,4 +1,4 @@
-// Majority-vote cell tables, and the row loop over each format's layout.
+// The brick tables of skin bits, and the row loop over each format's layout.
 #include "algorithms/tracker/halved_skin_lookup.hpp"
 
 #include "algorithms/tracker/halved_skin_rows.hpp"
@@ -10,27 +10,12 @@
 namespace handgrid::tracker {
 namespace {
 
-constexpr int kCellColours = 8 * 8 * 8;
-
-// Skin bits of every colour c0 | c1 << 8 | c2 << 16, and per cell how many of its colours are
-// skin, from which the cell's kind follows.
+// Skin bits of every colour (c0, c1, c2), by brick (halved_skin_rows.hpp).
 struct ColourTable {
-  std::vector<std::uint64_t> bits = std::vector<std::uint64_t>((1u << 24) / 64, 0);
-  std::vector<int> skin_per_cell = std::vector<int>(kColourCellCount, 0);
+  std::vector<std::uint64_t> bricks = std::vector<std::uint64_t>(kColourBrickCount, 0);
 
   void add(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2, bool skin) {
-    if (!skin) return;
-    const std::uint32_t colour = c0 | (std::uint32_t{c1} << 8) | (std::uint32_t{c2} << 16);
-    bits[colour >> 6] |= std::uint64_t{1} << (colour & 63);
-    ++skin_per_cell[colour_cell(c0, c1, c2)];
-  }
-  std::vector<std::uint8_t> cell_kinds() const {
-    std::vector<std::uint8_t> kinds(kColourCellCount);
-    for (std::size_t cell = 0; cell < kinds.size(); ++cell) {
-      const int skin = skin_per_cell[cell];
-      kinds[cell] = skin == 0 ? 0 : (skin == kCellColours ? 255 : kMixedCell);
-    }
-    return kinds;
+    if (skin) bricks[colour_brick(c0, c1, c2)] |= std::uint64_t{1} << brick_bit(c0, c1, c2);
   }
 };
 
@@ -77,14 +62,8 @@ ColourTable yuv_table(const SkinLookup& colours) {
 
 }  // namespace
 
-HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours) {
-  ColourTable bgr = bgr_table(colours);
-  bgr_cells_ = bgr.cell_kinds();
-  bgr_colours_ = std::move(bgr.bits);
-  ColourTable yuv = yuv_table(colours);
-  yuv_cells_ = yuv.cell_kinds();
-  yuv_colours_ = std::move(yuv.bits);
-}
+HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
+    : bgr_bricks_(bgr_table(colours).bricks), yuv_bricks_(yuv_table(colours).bricks) {}
 
 void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const {
   const cv::Size picture = picture_size(image, format);
@@ -93,8 +72,8 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
   }
   mask.create(picture.height / 2, picture.width / 2, CV_8U);
   const int width = mask.cols;
-  const SkinCells bgr{bgr_cells_.data(), bgr_colours_.data()};
-  const SkinCells yuv{yuv_cells_.data(), yuv_colours_.data()};
+  const SkinCells bgr{bgr_bricks_.data()};
+  const SkinCells yuv{yuv_bricks_.data()};
   for (int y = 0; y < mask.rows; ++y) {
     std::uint8_t* out = mask.ptr<std::uint8_t>(y);
     switch (format) {

@@ -1,33 +1,34 @@
 // One output row of the fused scale-space halving and skin lookup: each output pixel is the 2x2
-// rounded mean of the input, reduced to a 15-bit colour cell that indexes a 0/255 table. The
-// halved picture is never written. Raw pointers, no OpenCV, so the SIMD variants build anywhere.
+// rounded mean of the input, whose colour's skin bit decides it (0/255). The halved picture is
+// never written. Raw pointers, no OpenCV, so the SIMD variants build anywhere.
 #pragma once
 
 #include <cstdint>
 
 namespace handgrid::tracker {
 
-// Cells of 8x8x8 colours: channel c0 in bits 0-4, c1 in 5-9, c2 in 10-14.
-inline constexpr int kColourCellCount = 1 << 15;
+// The skin bits of all 2^24 colours laid out by 4x4x4-colour brick: the 6 high bits of each
+// channel pick one 64-bit word, the 2 low bits of each its bit. Neighbouring colours (a surface's
+// noise) share a word or a cache line, so the 2 MiB table is read where a frame's colours are,
+// and a pixel costs one read, without a coarse table in front that sends boundary colours on.
+inline constexpr int kColourBrickCount = 1 << 18;
 
-inline std::uint16_t colour_cell(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2) {
-  return static_cast<std::uint16_t>((c0 >> 3) | ((c1 >> 3) << 5) | ((c2 >> 3) << 10));
+inline std::uint32_t colour_brick(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2) {
+  return (std::uint32_t{c0} >> 2) | ((std::uint32_t{c1} >> 2) << 6) |
+         ((std::uint32_t{c2} >> 2) << 12);
+}
+inline std::uint32_t brick_bit(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2) {
+  return (c0 & 3u) | ((c1 & 3u) << 2) | ((c2 & 3u) << 4);
 }
 
-// A cell whose colours are not all of one kind: its pixels are decided by their exact colour.
-inline constexpr std::uint8_t kMixedCell = 1;
-
 struct SkinCells {
-  const std::uint8_t* cells;     // kColourCellCount entries: 0, 255 or kMixedCell
-  const std::uint64_t* colours;  // 2^24 skin bits, colour c0 | c1 << 8 | c2 << 16
+  const std::uint64_t* bricks;  // kColourBrickCount words, colour channels (c0, c1, c2)
 };
 
-inline std::uint8_t skin_of(const SkinCells& table, std::uint16_t cell, std::uint8_t c0,
-                            std::uint8_t c1, std::uint8_t c2) {
-  const std::uint8_t kind = table.cells[cell];
-  if (kind != kMixedCell) return kind;
-  const std::uint32_t colour = c0 | (std::uint32_t{c1} << 8) | (std::uint32_t{c2} << 16);
-  return (table.colours[colour >> 6] >> (colour & 63)) & 1u ? 255 : 0;
+inline std::uint8_t skin_of(const SkinCells& table, std::uint8_t c0, std::uint8_t c1,
+                            std::uint8_t c2) {
+  const std::uint64_t word = table.bricks[colour_brick(c0, c1, c2)];
+  return static_cast<std::uint8_t>(0u - ((word >> brick_bit(c0, c1, c2)) & 1u));
 }
 
 // Means rounding half up, as cv::resize INTER_AREA at half size (and halve_bgr) rounds.
@@ -40,13 +41,13 @@ inline std::uint8_t rounded_mean(std::uint8_t a, std::uint8_t b, std::uint8_t c,
 
 // Y (and BGR) are means of 2x2 pixels, YUYV's U and V means of the two rows' samples. Rows have
 // 2 * width input pixels.
-// BGR: top/bottom rows of CV_8UC3 pixels; cells indexed by (b, g, r).
+// BGR: top/bottom rows of CV_8UC3 pixels; colours (b, g, r).
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                   const SkinCells& table, std::uint8_t* mask);
-// YUYV: top/bottom rows of Y0 U Y1 V; Y is the mean of four, U and V of two; cells by (Y, U, V).
+// YUYV: top/bottom rows of Y0 U Y1 V; Y is the mean of four, U and V of two; colours (Y, U, V).
 void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                    const SkinCells& table, std::uint8_t* mask);
-// I420: two rows of the Y plane and the one row of U and of V they share; cells by (Y, U, V).
+// I420: two rows of the Y plane and the one row of U and of V they share; colours (Y, U, V).
 void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, const std::uint8_t* u,
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask);
 

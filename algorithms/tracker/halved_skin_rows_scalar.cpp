@@ -10,7 +10,7 @@ void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width
     for (int k = 0; k < 3; ++k) {
       c[k] = rounded_mean(top[k], bottom[k], top[k + 3], bottom[k + 3]);
     }
-    mask[x] = skin_of(table, colour_cell(c[0], c[1], c[2]), c[0], c[1], c[2]);
+    mask[x] = skin_of(table, c[0], c[1], c[2]);
   }
 }
 
@@ -19,7 +19,7 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
   for (int x = 0; x < width; ++x, top += 4, bottom += 4) {
     const std::uint8_t y = rounded_mean(top[0], bottom[0], top[2], bottom[2]);
     const std::uint8_t u = rounded_mean(top[1], bottom[1]), v = rounded_mean(top[3], bottom[3]);
-    mask[x] = skin_of(table, colour_cell(y, u, v), y, u, v);
+    mask[x] = skin_of(table, y, u, v);
   }
 }
 
@@ -28,7 +28,7 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
   for (int x = 0; x < width; ++x) {
     const std::uint8_t y =
         rounded_mean(y_top[2 * x], y_bottom[2 * x], y_top[2 * x + 1], y_bottom[2 * x + 1]);
-    mask[x] = skin_of(table, colour_cell(y, u[x], v[x]), y, u[x], v[x]);
+    mask[x] = skin_of(table, y, u[x], v[x]);
   }
 }
 

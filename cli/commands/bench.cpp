@@ -29,9 +29,10 @@ double us_since(Clock::time_point start) {
 
 // Microseconds per frame pair of each stage, and the whole.
 struct StageTimes {
-  double scale_us = 0, skin_us = 0, cells_us = 0, kalman_us = 0;
-  double total() const { return scale_us + skin_us + cells_us + kalman_us; }
+  double convert_us = 0, scale_us = 0, skin_us = 0, cells_us = 0, kalman_us = 0;
+  double total() const { return convert_us + scale_us + skin_us + cells_us + kalman_us; }
   void keep_minimum(const StageTimes& o) {
+    convert_us = std::min(convert_us, o.convert_us);
     scale_us = std::min(scale_us, o.scale_us);
     skin_us = std::min(skin_us, o.skin_us);
     cells_us = std::min(cells_us, o.cells_us);
@@ -53,12 +54,12 @@ class OurPipeline {
         masks_(rig.cameras.size()) {}
 
   // The scale space is fused into the skin lookup: its time is in skin_us, scale_us stays 0.
-  StageTimes run(const FramePairs& pairs) {
+  StageTimes run(const FramePairs& pairs, tracker::ImageFormat format) {
     StageTimes t;
     for (const auto& images : pairs) {
       auto start = Clock::now();
       for (std::size_t c = 0; c < images.size(); ++c) {
-        lookup_.mask_half(images[c], tracker::ImageFormat::bgr, masks_[c]);
+        lookup_.mask_half(images[c], format, masks_[c]);
       }
       t.skin_us += us_since(start);
       start = Clock::now();
@@ -109,7 +110,8 @@ class OpencvReference {
     }
   }
 
-  StageTimes run(const FramePairs& pairs) {
+  // A camera's native frames go through cv::cvtColor to BGR first (convert_us).
+  StageTimes run(const FramePairs& pairs, tracker::ImageFormat format) {
     StageTimes t;
     const float hue_range[] = {0, 180}, saturation_range[] = {0, 256};
     const float* ranges[] = {hue_range, saturation_range};
@@ -117,8 +119,19 @@ class OpencvReference {
     for (const auto& images : pairs) {
       auto start = Clock::now();
       for (std::size_t c = 0; c < images.size(); ++c) {
-        cv::resize(images[c], cameras_[c].scaled, {images[c].cols / 2, images[c].rows / 2}, 0, 0,
-                   cv::INTER_AREA);
+        if (format == tracker::ImageFormat::bgr) {
+          cameras_[c].bgr = images[c];
+        } else {
+          cv::cvtColor(images[c], cameras_[c].bgr,
+                       format == tracker::ImageFormat::yuyv ? cv::COLOR_YUV2BGR_YUYV
+                                                            : cv::COLOR_YUV2BGR_I420);
+        }
+      }
+      t.convert_us += us_since(start);
+      start = Clock::now();
+      for (std::size_t c = 0; c < images.size(); ++c) {
+        const cv::Mat& bgr = cameras_[c].bgr;
+        cv::resize(bgr, cameras_[c].scaled, {bgr.cols / 2, bgr.rows / 2}, 0, 0, cv::INTER_AREA);
       }
       t.scale_us += us_since(start);
       start = Clock::now();
@@ -159,7 +172,7 @@ class OpencvReference {
 
  private:
   struct Camera {
-    cv::Mat scaled, hsv, probability, mask, integral;
+    cv::Mat bgr, scaled, hsv, probability, mask, integral;
   };
   tracker::ScreenRectangles rectangles_;
   double threshold_;
@@ -172,9 +185,41 @@ class OpencvReference {
 std::string stages_json(const StageTimes& t) {
   char text[256];
   std::snprintf(text, sizeof text,
-                "{\"scale_us\":%.1f,\"skin_us\":%.1f,\"cells_us\":%.1f,\"kalman_us\":%.2f}",
-                t.scale_us, t.skin_us, t.cells_us, t.kalman_us);
+                "{\"convert_us\":%.1f,\"scale_us\":%.1f,\"skin_us\":%.1f,\"cells_us\":%.1f,"
+                "\"kalman_us\":%.2f}",
+                t.convert_us, t.scale_us, t.skin_us, t.cells_us, t.kalman_us);
   return text;
+}
+
+// A camera's native frame with the picture of `bgr`: I420 as OpenCV converts it, YUYV with the
+// same samples (each chroma row serves two picture rows).
+cv::Mat in_format(const cv::Mat& bgr, tracker::ImageFormat format) {
+  if (format == tracker::ImageFormat::bgr) return bgr;
+  cv::Mat i420;
+  cv::cvtColor(bgr, i420, cv::COLOR_BGR2YUV_I420);
+  if (format == tracker::ImageFormat::i420) return i420;
+  const int w = bgr.cols, h = bgr.rows;
+  const std::uint8_t* luma = i420.ptr<std::uint8_t>(0);
+  const std::uint8_t* u = luma + static_cast<std::size_t>(w) * h;
+  const std::uint8_t* v = u + static_cast<std::size_t>(w) * h / 4;
+  cv::Mat yuyv(h, w, CV_8UC2);
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* out = yuyv.ptr<std::uint8_t>(y);
+    for (int x = 0; x < w / 2; ++x) {
+      out[4 * x] = luma[y * w + 2 * x];
+      out[4 * x + 1] = u[(y / 2) * (w / 2) + x];
+      out[4 * x + 2] = luma[y * w + 2 * x + 1];
+      out[4 * x + 3] = v[(y / 2) * (w / 2) + x];
+    }
+  }
+  return yuyv;
+}
+
+tracker::ImageFormat format_named(const std::string& name) {
+  if (name == "bgr") return tracker::ImageFormat::bgr;
+  if (name == "yuyv") return tracker::ImageFormat::yuyv;
+  if (name == "i420") return tracker::ImageFormat::i420;
+  throw UsageError("handgrid bench: --format '" + name + "' is not bgr, yuyv or i420");
 }
 
 }  // namespace
@@ -192,16 +237,21 @@ int run_bench(const Arguments& args) {
   cli.option("recording", "DIR", "recording whose frames to use", std::nullopt, true)
       .option("frames", "N", "frame pairs to load", "120")
       .option("rounds", "N", "rounds, each running both pipelines over all frames", "5")
+      .option("format", "F",
+              "pixel layout fed to both sides: bgr (recordings), yuyv (V4L2 cameras) or i420 "
+              "(decoded MJPEG); the reference converts yuyv and i420 to BGR with cvtColor",
+              "bgr")
       .flag("json", "print one JSON line");
   if (!cli.parse(args)) return 0;
   const formats::RecordingReader recording = formats::RecordingReader::open(cli.get("recording"));
   const auto wanted = static_cast<std::size_t>(cli.get_int("frames", 1, 100000));
   const int rounds = static_cast<int>(cli.get_int("rounds", 1, 1000));
+  const tracker::ImageFormat format = format_named(cli.get("format"));
   const std::size_t count = std::min(wanted, recording.frames().size());
   FramePairs pairs(count);
   for (std::size_t i = 0; i < count; ++i) {
     for (std::size_t c = 0; c < recording.info().cameras.size(); ++c) {
-      pairs[i].push_back(recording.read_image(c, recording.frames()[i].frame));
+      pairs[i].push_back(in_format(recording.read_image(c, recording.frames()[i].frame), format));
     }
   }
   tracker::TrackerConfig config;
@@ -212,36 +262,38 @@ int run_bench(const Arguments& args) {
   tracker::HandTracker tracker(recording.calibration(), config,
                                tracker::SkinModel::default_model());
 
-  StageTimes best_ours{kInf, kInf, kInf, kInf}, best_reference{kInf, kInf, kInf, kInf};
+  StageTimes best_ours{kInf, kInf, kInf, kInf, kInf}, best_reference{kInf, kInf, kInf, kInf, kInf};
   double best_tracker_us = kInf;
   const double n = static_cast<double>(count);
   for (int round = 0; round < rounds; ++round) {
-    StageTimes a = ours.run(pairs), b = reference.run(pairs);
-    for (double* v : {&a.scale_us, &a.skin_us, &a.cells_us, &a.kalman_us, &b.scale_us, &b.skin_us,
-                      &b.cells_us, &b.kalman_us}) {
+    StageTimes a = ours.run(pairs, format), b = reference.run(pairs, format);
+    for (double* v : {&a.convert_us, &a.scale_us, &a.skin_us, &a.cells_us, &a.kalman_us,
+                      &b.convert_us, &b.scale_us, &b.skin_us, &b.cells_us, &b.kalman_us}) {
       *v /= n;
     }
     best_ours.keep_minimum(a);
     best_reference.keep_minimum(b);
     const auto start = Clock::now();
     for (std::size_t i = 0; i < count; ++i) {
-      tracker.update(pairs[i], recording.frames()[i].t_us + round * 1000000000LL);
+      tracker.update(pairs[i], format, recording.frames()[i].t_us + round * 1000000000LL);
     }
     best_tracker_us = std::min(best_tracker_us, us_since(start) / n);
   }
   const double speedup = best_reference.total() / best_ours.total();
   if (cli.get_flag("json")) {
     std::printf(
-        "{\"frames\":%zu,\"pipeline_us_per_pair\":%.1f,\"opencv_reference_us_per_pair\":%.1f,"
+        "{\"frames\":%zu,\"format\":\"%s\",\"pipeline_us_per_pair\":%.1f,\"opencv_reference_us_per_"
+        "pair\":%.1f,"
         "\"speedup\":%.2f,\"whole_tracker_us_per_pair\":%.1f,\"stages\":{\"pipeline\":%s,"
         "\"opencv_reference\":%s}}\n",
-        count, best_ours.total(), best_reference.total(), speedup, best_tracker_us,
-        stages_json(best_ours).c_str(), stages_json(best_reference).c_str());
+        count, cli.get("format").c_str(), best_ours.total(), best_reference.total(), speedup,
+        best_tracker_us, stages_json(best_ours).c_str(), stages_json(best_reference).c_str());
     return 0;
   }
-  std::printf("%zu frame pairs, %d rounds, fastest round per stage, us per frame pair\n", count,
-              rounds);
+  std::printf("%zu frame pairs (%s), %d rounds, fastest round per stage, us per frame pair\n",
+              count, cli.get("format").c_str(), rounds);
   std::printf("  stage         ours   opencv\n");
+  std::printf("  convert    (fused)  %7.1f  (opencv: to BGR)\n", best_reference.convert_us);
   std::printf("  scale      (fused)  %7.1f\n", best_reference.scale_us);
   std::printf("  skin       %7.1f  %7.1f  (ours: scale space and skin)\n", best_ours.skin_us,
               best_reference.skin_us);

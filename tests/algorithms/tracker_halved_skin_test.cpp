@@ -65,35 +65,32 @@ const HalvedSkinLookup& lookup() {
   return halved;
 }
 
-TEST(HalvedSkin, ScalarRowOfOneBlockIsTheCellOfItsRoundedMeans) {
-  // Blue 10, 11, 12, 14: rounded means of the rows 11 and 13, then 12 (cell 1); green 40..43
-  // gives 41 and 43, then 42 (cell 5); red 200 everywhere (cell 25).
+TEST(HalvedSkin, ScalarRowOfOneBlockIsTheBitOfItsRoundedMeans) {
+  // Blue 10, 11, 12, 14: rounded means of the rows 11 and 13, then 12; green 40..43 gives 41 and
+  // 43, then 42; red 200 everywhere. Colour (12, 42, 200): brick 3 | 10 << 6 | 50 << 12, bit
+  // 0 | 2 << 2 | 0 << 4 = 8.
   const std::uint8_t top[6] = {10, 40, 200, 11, 42, 200};
   const std::uint8_t bottom[6] = {12, 41, 200, 14, 43, 200};
-  std::vector<std::uint8_t> cells(kColourCellCount, 0);
-  std::vector<std::uint64_t> colours((1u << 24) / 64, 0);
-  cells[1 | (5 << 5) | (25 << 10)] = 255;
-  std::uint8_t mask = 0;
-  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
-  EXPECT_EQ(mask, 255);
-  // In a mixed cell the exact colour (12, 42, 200) decides: bit 12 | 42 << 8 | 200 << 16.
-  cells[1 | (5 << 5) | (25 << 10)] = kMixedCell;
-  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  std::vector<std::uint64_t> bricks(kColourBrickCount, 0);
+  const SkinCells table{bricks.data()};
+  std::uint8_t mask = 1;
+  bricks[3 | (10 << 6) | (50 << 12)] = ~(std::uint64_t{1} << 8);  // every other colour is skin
+  scalar::skin_row_bgr(top, bottom, 1, table, &mask);
   EXPECT_EQ(mask, 0);
-  const std::uint32_t colour = 12 | (42 << 8) | (200 << 16);
-  colours[colour >> 6] |= std::uint64_t{1} << (colour & 63);
-  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  bricks[3 | (10 << 6) | (50 << 12)] = std::uint64_t{1} << 8;
+  scalar::skin_row_bgr(top, bottom, 1, table, &mask);
   EXPECT_EQ(mask, 255);
 }
 
 TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
   std::mt19937 rng(3);
-  // Random kinds, a third of them mixed, and random colour bits.
-  std::vector<std::uint8_t> cells(kColourCellCount);
-  for (std::uint8_t& c : cells) c = std::array<std::uint8_t, 3>{0, 255, kMixedCell}[rng() % 3];
-  std::vector<std::uint64_t> colours((1u << 24) / 64);
-  for (std::uint64_t& word : colours) word = (std::uint64_t{rng()} << 32) | rng();
-  const SkinCells table{cells.data(), colours.data()};
+  // Random bits, and a third of the bricks all skin or all not (a model's inside and outside).
+  std::vector<std::uint64_t> bricks(kColourBrickCount);
+  for (std::uint64_t& word : bricks) {
+    const unsigned kind = rng() % 3;
+    word = kind == 0 ? 0 : (kind == 1 ? ~std::uint64_t{0} : (std::uint64_t{rng()} << 32) | rng());
+  }
+  const SkinCells table{bricks.data()};
   for (const int width : {1, 7, 8, 9, 37, 320}) {
     std::vector<std::uint8_t> top(6 * width), bottom(6 * width), u(width), v(width);
     for (auto* row : {&top, &bottom, &u, &v}) {
