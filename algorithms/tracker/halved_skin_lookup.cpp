@@ -63,7 +63,14 @@ ColourTable yuv_table(const SkinLookup& colours) {
 }  // namespace
 
 HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
-    : bgr_bricks_(bgr_table(colours).bricks), yuv_bricks_(yuv_table(colours).bricks) {}
+    : bgr_bricks_(bgr_table(colours).bricks), yuv_bricks_(yuv_table(colours).bricks) {
+#if defined(__x86_64__)
+  if (ssse3::available()) {
+    bgr_row_ = ssse3::skin_row_bgr;
+    bgr_row_variant_ = "ssse3";
+  }
+#endif
+}
 
 void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const {
   const cv::Size picture = picture_size(image, format);
@@ -78,8 +85,8 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
     std::uint8_t* out = mask.ptr<std::uint8_t>(y);
     switch (format) {
       case ImageFormat::bgr:
-        skin_row_bgr(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width, bgr,
-                     out);
+        bgr_row_(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width, bgr,
+                 out);
         break;
       case ImageFormat::yuyv:
         skin_row_yuyv(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width,

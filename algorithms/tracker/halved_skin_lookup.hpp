@@ -5,6 +5,7 @@
 // conversion (YUV). The mask is SkinLookup's decision on the exactly rounded 2x2 mean.
 #pragma once
 
+#include "algorithms/tracker/halved_skin_rows.hpp"
 #include "algorithms/tracker/image_format.hpp"
 #include "algorithms/tracker/skin_lookup.hpp"
 
@@ -24,8 +25,14 @@ class HalvedSkinLookup {
   // even picture sizes. `mask` is reused when it already has the right size and type.
   void mask_half(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const;
 
+  // The BGR row this CPU runs: "ssse3", else skin_row_variant().
+  const char* bgr_row_variant() const { return bgr_row_variant_; }
+
  private:
   std::vector<std::uint64_t> bgr_bricks_, yuv_bricks_;
+  void (*bgr_row_)(const std::uint8_t*, const std::uint8_t*, int, const SkinCells&,
+                   std::uint8_t*) = skin_row_bgr;
+  const char* bgr_row_variant_ = skin_row_variant();
 };
 
 }  // namespace handgrid::tracker

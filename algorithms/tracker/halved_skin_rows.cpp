@@ -6,79 +6,22 @@
 #include <cstring>
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
+#include "algorithms/tracker/halved_skin_sse2.hpp"
 #elif defined(__ARM_NEON)
 #include <arm_neon.h>
 #endif
 
 namespace handgrid::tracker {
-namespace {
-
-constexpr int kStep_px = 8;
-
-}  // namespace
-
 #if defined(__SSE2__)
 
 const char* skin_row_variant() { return "sse2"; }
-
-namespace {
-
-// (p + q + r + s + 2) >> 2 from x = pavgb(p, q), y = pavgb(r, s) and the low bits of p ^ q and
-// r ^ s: pavgb(x, y) is one too high exactly when x + y is odd and either pair rounded up.
-__m128i exact_mean(__m128i x, __m128i y, __m128i odd_xy, __m128i odd_rs) {
-  const __m128i too_high = _mm_and_si128(
-      _mm_and_si128(_mm_or_si128(odd_xy, odd_rs), _mm_xor_si128(x, y)), _mm_set1_epi8(1));
-  return _mm_sub_epi8(_mm_avg_epu8(x, y), too_high);
-}
-
-// Per 32-bit lane, colour c0 | c1 << 8 | c2 << 16 to colour_brick << 6 | brick_bit: the six high
-// bits of each channel move up to form the word index, the two low bits of each form the bit.
-__m128i brick_index(__m128i colour) {
-  const auto field = [](__m128i v, int bits) { return _mm_and_si128(v, _mm_set1_epi32(bits)); };
-  __m128i index = field(_mm_slli_epi32(colour, 4), 0xFC0);                 // c0 high -> 6..11
-  index = _mm_or_si128(index, field(_mm_slli_epi32(colour, 2), 0x3F000));  // c1 high -> 12..17
-  index = _mm_or_si128(index, field(colour, 0xFC0003));  // c2 high stays, c0 low -> 0..1
-  index = _mm_or_si128(index, field(_mm_srli_epi32(colour, 6), 0xC));   // c1 low -> 2..3
-  return _mm_or_si128(index, field(_mm_srli_epi32(colour, 12), 0x30));  // c2 low -> 4..5
-}
-
-// Eight pixels' decisions from their colours, two registers of four.
-void look_up_colours(const SkinCells& table, __m128i low, __m128i high, std::uint8_t* mask) {
-  alignas(16) std::uint32_t indices[kStep_px];
-  _mm_store_si128(reinterpret_cast<__m128i*>(indices), brick_index(low));
-  _mm_store_si128(reinterpret_cast<__m128i*>(indices + 4), brick_index(high));
-  for (int j = 0; j < kStep_px; ++j) {
-    const std::uint32_t i = indices[j];
-    mask[j] = static_cast<std::uint8_t>(0u - ((table.bricks[i >> 6] >> (i & 63)) & 1u));
-  }
-}
-
-}  // namespace
 
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                   const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kStep_px <= width; x += kStep_px) {
-    // 48 bytes of each row: 16 input pixels, 8 output pixels; b, g, r of output pixel j end up
-    // at bytes 6j, 6j+1, 6j+2 of the horizontally averaged stream h.
-    const std::uint8_t* t = top + 6 * x;
-    const std::uint8_t* b = bottom + 6 * x;
-    __m128i a[3], odd[3], h[3];
-    for (int k = 0; k < 3; ++k) {
-      const __m128i t_k = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + 16 * k));
-      const __m128i b_k = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + 16 * k));
-      a[k] = _mm_avg_epu8(t_k, b_k);
-      odd[k] = _mm_xor_si128(t_k, b_k);
-    }
-    // Byte i of the right neighbour (i + 3) of the vertical means and of their rounding bits.
-    const auto right = [](const __m128i* v, int k) {
-      return k == 2 ? _mm_srli_si128(v[2], 3)
-                    : _mm_or_si128(_mm_srli_si128(v[k], 3), _mm_slli_si128(v[k + 1], 13));
-    };
-    for (int k = 0; k < 3; ++k) {
-      h[k] = exact_mean(a[k], right(a, k), odd[k], right(odd, k));
-    }
+    __m128i h[3];
+    bgr_means(top + 6 * x, bottom + 6 * x, h);
     alignas(16) std::uint8_t means[48];
     for (int k = 0; k < 3; ++k) _mm_store_si128(reinterpret_cast<__m128i*>(means + 16 * k), h[k]);
     // Pixel j's b, g, r are bytes 6j..6j+2: one unaligned 32-bit read each (SSE2 cannot
@@ -142,6 +85,8 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
 const char* skin_row_variant() { return "neon"; }
 
 namespace {
+
+constexpr int kStep_px = 8;
 
 // Eight pixels' decisions; channel(j, k) gives channel k of pixel j's mean.
 template <class Channel>

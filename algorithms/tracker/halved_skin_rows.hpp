@@ -61,6 +61,15 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask);
 }  // namespace scalar
 
+#if defined(__x86_64__)
+// The BGR row with SSSE3 shuffles, equal to scalar::skin_row_bgr; call only when available().
+namespace ssse3 {
+bool available();
+void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
+                  const SkinCells& table, std::uint8_t* mask);
+}  // namespace ssse3
+#endif
+
 // Which variant skin_row_* runs in this build: "sse2", "neon" or "scalar".
 const char* skin_row_variant();
 

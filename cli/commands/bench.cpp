@@ -1,6 +1,7 @@
 // handgrid bench: our pipeline against a plain OpenCV float implementation of the same steps, on
 // the same frames in one process, interleaved over several rounds.
 #include "algorithms/tracker/halved_skin_lookup.hpp"
+#include "algorithms/tracker/halved_skin_rows.hpp"
 #include "algorithms/tracker/hand_kalman.hpp"
 #include "algorithms/tracker/hand_tracker.hpp"
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
@@ -52,6 +53,11 @@ class OurPipeline {
         lookup_(colours_),
         occupancy_(config.min_cameras_seeing),
         masks_(rig.cameras.size()) {}
+
+  const char* variant(tracker::ImageFormat format) const {
+    return format == tracker::ImageFormat::bgr ? lookup_.bgr_row_variant()
+                                               : tracker::skin_row_variant();
+  }
 
   // The scale space is fused into the skin lookup: its time is in skin_us, scale_us stays 0.
   StageTimes run(const FramePairs& pairs, tracker::ImageFormat format) {
@@ -282,16 +288,19 @@ int run_bench(const Arguments& args) {
   const double speedup = best_reference.total() / best_ours.total();
   if (cli.get_flag("json")) {
     std::printf(
-        "{\"frames\":%zu,\"format\":\"%s\",\"pipeline_us_per_pair\":%.1f,\"opencv_reference_us_per_"
+        "{\"frames\":%zu,\"format\":\"%s\",\"rows\":\"%s\",\"pipeline_us_per_pair\":%.1f,\"opencv_"
+        "reference_us_per_"
         "pair\":%.1f,"
         "\"speedup\":%.2f,\"whole_tracker_us_per_pair\":%.1f,\"stages\":{\"pipeline\":%s,"
         "\"opencv_reference\":%s}}\n",
-        count, cli.get("format").c_str(), best_ours.total(), best_reference.total(), speedup,
-        best_tracker_us, stages_json(best_ours).c_str(), stages_json(best_reference).c_str());
+        count, cli.get("format").c_str(), ours.variant(format), best_ours.total(),
+        best_reference.total(), speedup, best_tracker_us, stages_json(best_ours).c_str(),
+        stages_json(best_reference).c_str());
     return 0;
   }
-  std::printf("%zu frame pairs (%s), %d rounds, fastest round per stage, us per frame pair\n",
-              count, cli.get("format").c_str(), rounds);
+  std::printf(
+      "%zu frame pairs (%s, %s rows), %d rounds, fastest round per stage, us per frame pair\n",
+      count, cli.get("format").c_str(), ours.variant(format), rounds);
   std::printf("  stage         ours   opencv\n");
   std::printf("  convert    (fused)  %7.1f  (opencv: to BGR)\n", best_reference.convert_us);
   std::printf("  scale      (fused)  %7.1f\n", best_reference.scale_us);

@@ -100,6 +100,12 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
     skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
     scalar::skin_row_bgr(top.data(), bottom.data(), width, table, scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", " << skin_row_variant();
+#if defined(__x86_64__)
+    if (ssse3::available()) {
+      ssse3::skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", ssse3";
+    }
+#endif
     skin_row_yuyv(top.data(), bottom.data(), width, table, vector.data());
     scalar::skin_row_yuyv(top.data(), bottom.data(), width, table, scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "YUYV, width " << width << ", " << skin_row_variant();
