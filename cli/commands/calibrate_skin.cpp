@@ -11,9 +11,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace handgrid::cli {
 namespace {
@@ -190,11 +195,12 @@ int run_calibrate_skin(const Arguments& args) {
     return labels;
   };
 
-  // Learn from the used frames that are not held out; keep the held-out ones for the report.
+  // Learn from the used frames that are not held out; the held-out ones are read again for the
+  // report once the model exists (a long recording's frames do not fit in memory).
   const auto& frames = recording.frames();
   struct HeldOut {
-    cv::Mat bgr;
-    Labels labels;
+    std::int64_t frame;
+    std::size_t camera;
   };
   std::vector<HeldOut> held_out;
   tracker::SkinHistogramLearner learner;
@@ -204,11 +210,10 @@ int run_calibrate_skin(const Arguments& args) {
     for (std::size_t c = 0; c < cameras; ++c) {
       const std::optional<Labels> labels = labels_of(frames[i].frame, c);
       if (!labels || cv::countNonZero(labels->hand) == 0) continue;
-      cv::Mat bgr = recording.read_image(c, frames[i].frame);
       if (used % hold_out == hold_out - 1) {
-        held_out.push_back({std::move(bgr), *labels});
+        held_out.push_back({frames[i].frame, c});
       } else {
-        learner.add(bgr, labels->hand, labels->background);
+        learner.add(recording.read_image(c, frames[i].frame), labels->hand, labels->background);
       }
     }
     progress.update(static_cast<long long>(used + 1));
@@ -229,9 +234,11 @@ int run_calibrate_skin(const Arguments& args) {
 
   Evaluation learned_score, default_score;
   const tracker::SkinModel fallback = tracker::SkinModel::default_model();
-  for (const HeldOut& frame : held_out) {
-    learned_score.add(learned.skin_mask(frame.bgr, threshold), frame.labels);
-    default_score.add(fallback.skin_mask(frame.bgr, threshold), frame.labels);
+  for (const HeldOut& held : held_out) {
+    const cv::Mat bgr = recording.read_image(held.camera, held.frame);
+    const Labels labels = *labels_of(held.frame, held.camera);
+    learned_score.add(learned.skin_mask(bgr, threshold), labels);
+    default_score.add(fallback.skin_mask(bgr, threshold), labels);
   }
   char report[512];
   std::snprintf(report, sizeof report,
