@@ -19,14 +19,17 @@ struct ColourTable {
   }
 };
 
-ColourTable bgr_table(const SkinLookup& colours) {
+ColourTable bgr_table(const SkinLookup& colours, bool& gate_holds) {
   ColourTable table;
+  gate_holds = true;
   for (int b = 0; b < 256; ++b) {
     for (int g = 0; g < 256; ++g) {
       for (int r = 0; r < 256; ++r) {
         const auto b8 = static_cast<std::uint8_t>(b), g8 = static_cast<std::uint8_t>(g),
                    r8 = static_cast<std::uint8_t>(r);
-        table.add(b8, g8, r8, colours.is_skin(b8, g8, r8));
+        const bool skin = colours.is_skin(b8, g8, r8);
+        if (skin && !red_chroma_gate(b8, g8, r8)) gate_holds = false;
+        table.add(b8, g8, r8, skin);
       }
     }
   }
@@ -63,7 +66,10 @@ ColourTable yuv_table(const SkinLookup& colours) {
 }  // namespace
 
 HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
-    : bgr_bricks_(bgr_table(colours).bricks), yuv_bricks_(yuv_table(colours).bricks) {
+    : bgr_bricks_(bgr_table(colours, bgr_red_chroma_gate_).bricks),
+      yuv_bricks_(yuv_table(colours).bricks),
+      bgr_row_(skin_row_bgr),
+      bgr_row_variant_(skin_row_variant()) {
 #if defined(__x86_64__)
   if (ssse3::available()) {
     bgr_row_ = ssse3::skin_row_bgr;
@@ -79,7 +85,7 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
   }
   mask.create(picture.height / 2, picture.width / 2, CV_8U);
   const int width = mask.cols;
-  const SkinCells bgr{bgr_bricks_.data()};
+  const SkinCells bgr{bgr_bricks_.data(), bgr_red_chroma_gate_};
   const SkinCells yuv{yuv_bricks_.data()};
   for (int y = 0; y < mask.rows; ++y) {
     std::uint8_t* out = mask.ptr<std::uint8_t>(y);

@@ -5,7 +5,6 @@
 // conversion (YUV). The mask is SkinLookup's decision on the exactly rounded 2x2 mean.
 #pragma once
 
-#include "algorithms/tracker/halved_skin_rows.hpp"
 #include "algorithms/tracker/image_format.hpp"
 #include "algorithms/tracker/skin_lookup.hpp"
 
@@ -15,6 +14,8 @@
 #include <vector>
 
 namespace handgrid::tracker {
+
+struct SkinCells;  // halved_skin_rows.hpp
 
 class HalvedSkinLookup {
  public:
@@ -29,10 +30,12 @@ class HalvedSkinLookup {
   const char* bgr_row_variant() const { return bgr_row_variant_; }
 
  private:
+  // Whether every BGR skin colour passes red_chroma_gate (halved_skin_rows.hpp), so that blocks
+  // failing it skip the table; declared before the tables, whose building decides it.
+  bool bgr_red_chroma_gate_ = true;
   std::vector<std::uint64_t> bgr_bricks_, yuv_bricks_;
-  void (*bgr_row_)(const std::uint8_t*, const std::uint8_t*, int, const SkinCells&,
-                   std::uint8_t*) = skin_row_bgr;
-  const char* bgr_row_variant_ = skin_row_variant();
+  void (*bgr_row_)(const std::uint8_t*, const std::uint8_t*, int, const SkinCells&, std::uint8_t*);
+  const char* bgr_row_variant_;
 };
 
 }  // namespace handgrid::tracker

@@ -29,7 +29,7 @@ void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width
     alignas(16) std::uint32_t colours[kStep_px];
     for (int j = 0; j < kStep_px; ++j) std::memcpy(&colours[j], means + 6 * j, 4);
     const __m128i bgr_bytes = _mm_set1_epi32(0xFFFFFF);
-    look_up_colours(
+    decide_bgr(
         table, _mm_and_si128(_mm_load_si128(reinterpret_cast<const __m128i*>(colours)), bgr_bytes),
         _mm_and_si128(_mm_load_si128(reinterpret_cast<const __m128i*>(colours + 4)), bgr_bytes),
         mask + x);

@@ -23,7 +23,18 @@ inline std::uint32_t brick_bit(std::uint8_t c0, std::uint8_t c1, std::uint8_t c2
 
 struct SkinCells {
   const std::uint64_t* bricks;  // kColourBrickCount words, colour channels (c0, c1, c2)
+  // Set only when every skin colour (b, g, r) passes red_chroma_gate: the vector BGR rows may
+  // then decide blocks of eight failing pixels without the table. The result is the same.
+  bool red_chroma_gate = false;
 };
+
+// Red is the largest channel and exceeds the smallest by at least an eighth of itself (HSV
+// saturation >= 1/8): true of all skin under the built-in model (saturation >= 0.15, hue within
+// 60 degrees of red).
+inline bool red_chroma_gate(std::uint8_t b, std::uint8_t g, std::uint8_t r) {
+  const int smallest = g < b ? g : b;
+  return r >= g && r >= b && 8 * (r - smallest) >= r;
+}
 
 inline std::uint8_t skin_of(const SkinCells& table, std::uint8_t c0, std::uint8_t c1,
                             std::uint8_t c2) {

@@ -40,7 +40,7 @@ void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width
         _mm_or_si128(_mm_shuffle_epi8(h[0], low_from_0), _mm_shuffle_epi8(h[1], low_from_1));
     const __m128i high =
         _mm_or_si128(_mm_shuffle_epi8(h[1], high_from_1), _mm_shuffle_epi8(h[2], high_from_2));
-    look_up_colours(table, low, high, mask + x);
+    decide_bgr(table, low, high, mask + x);
   }
   scalar::skin_row_bgr(top + 6 * x, bottom + 6 * x, width - x, table, mask + x);
 }

@@ -42,6 +42,29 @@ inline void look_up_colours(const SkinCells& table, __m128i low, __m128i high, s
   }
 }
 
+// Whether any of eight colours (two registers of four c0 | c1 << 8 | c2 << 16, BGR) passes
+// red_chroma_gate, in 16-bit lanes.
+inline bool any_passes_red_chroma_gate(__m128i low, __m128i high) {
+  const __m128i byte = _mm_set1_epi32(0xFF);
+  const __m128i b = _mm_packs_epi32(_mm_and_si128(low, byte), _mm_and_si128(high, byte));
+  const __m128i g = _mm_packs_epi32(_mm_and_si128(_mm_srli_epi32(low, 8), byte),
+                                    _mm_and_si128(_mm_srli_epi32(high, 8), byte));
+  const __m128i r = _mm_packs_epi32(_mm_srli_epi32(low, 16), _mm_srli_epi32(high, 16));
+  const __m128i chroma_x8 = _mm_slli_epi16(_mm_sub_epi16(r, _mm_min_epi16(g, b)), 3);
+  const __m128i fails = _mm_or_si128(_mm_or_si128(_mm_cmpgt_epi16(g, r), _mm_cmpgt_epi16(b, r)),
+                                     _mm_cmpgt_epi16(r, chroma_x8));
+  return _mm_movemask_epi8(fails) != 0xFFFF;
+}
+
+// The eight decisions, through the gate when the table allows it.
+inline void decide_bgr(const SkinCells& table, __m128i low, __m128i high, std::uint8_t* mask) {
+  if (table.red_chroma_gate && !any_passes_red_chroma_gate(low, high)) {
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(mask), _mm_setzero_si128());
+    return;
+  }
+  look_up_colours(table, low, high, mask);
+}
+
 // The exactly rounded 2x2 means of 16 input pixels of two rows (48 bytes each): output pixel j's
 // b, g, r at bytes 6j, 6j+1, 6j+2 of h[0..2].
 inline void bgr_means(const std::uint8_t* t, const std::uint8_t* b, __m128i h[3]) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <random>
 
@@ -114,6 +115,59 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
                           scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "I420, width " << width << ", " << skin_row_variant();
   }
+}
+
+// A table whose skin colours all pass the red-chroma gate lets the vector BGR rows skip blocks
+// that fail it; the rows must still equal the scalar definition, which never looks at the gate.
+TEST(HalvedSkin, GatedBgrRowsEqualTheScalarDefinition) {
+  std::mt19937 rng(5);
+  std::vector<std::uint64_t> bricks(kColourBrickCount);
+  for (std::uint64_t& word : bricks) word = (std::uint64_t{rng()} << 32) | rng();
+  for (int b = 0; b < 256; ++b) {
+    for (int g = 0; g < 256; ++g) {
+      for (int r = 0; r < 256; ++r) {
+        const auto b8 = static_cast<std::uint8_t>(b), g8 = static_cast<std::uint8_t>(g),
+                   r8 = static_cast<std::uint8_t>(r);
+        if (!red_chroma_gate(b8, g8, r8)) {
+          bricks[colour_brick(b8, g8, r8)] &= ~(std::uint64_t{1} << brick_bit(b8, g8, r8));
+        }
+      }
+    }
+  }
+  const SkinCells gated{bricks.data(), true};
+  for (const int width : {8, 9, 37, 320}) {
+    std::vector<std::uint8_t> top(6 * width), bottom(6 * width);
+    // Blocks of 16 input pixels alternate between reddish (most pass) and random (most fail).
+    for (auto* row : {&top, &bottom}) {
+      for (int i = 0; i < 2 * width; ++i) {
+        std::uint8_t* p = row->data() + 3 * i;
+        for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(rng());
+        if ((i / 16) % 2 == 0) p[2] = static_cast<std::uint8_t>(std::max(p[0], p[1]) | 0xC0);
+      }
+    }
+    std::vector<std::uint8_t> vector(width), scalar_mask(width);
+    scalar::skin_row_bgr(top.data(), bottom.data(), width, gated, scalar_mask.data());
+    ASSERT_GT(std::count(scalar_mask.begin(), scalar_mask.end(), 255), 0) << width;
+    skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
+    EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", " << skin_row_variant();
+#if defined(__x86_64__)
+    if (ssse3::available()) {
+      ssse3::skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", ssse3";
+    }
+#endif
+  }
+}
+
+// A model that calls grey skin breaks the gate's premise: the lookup must not use it.
+TEST(HalvedSkin, ModelOutsideTheGateIsNotGated) {
+  const SkinModel everything(1, 1, {1.f});
+  const SkinLookup colours(everything, 0.5f);
+  const HalvedSkinLookup halved(colours);
+  const cv::Mat grey(8, 32, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::Mat mask;
+  halved.mask_half(grey, ImageFormat::bgr, mask);
+  EXPECT_EQ(cv::countNonZero(mask), 4 * 16);
 }
 
 // Fraction of mask pixels where the fused lookup and the float reference disagree.
