@@ -61,9 +61,10 @@ TrackingPipeline::TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>>
                                    const RigCalibration& rig,
                                    const tracker::TrackerConfig& tracker_config,
                                    PipelineOptions options, RecognitionSetup recognition,
-                                   std::unique_ptr<FieldRecorder> recorder)
+                                   std::unique_ptr<FieldRecorder> recorder,
+                                   std::optional<tracker::SkinModel> skin)
     : cameras_(std::move(cameras)),
-      tracker_(rig, tracker_config, tracker::SkinModel::default_model()),
+      tracker_(rig, tracker_config, skin ? std::move(*skin) : tracker::SkinModel::default_model()),
       options_(options),
       recognition_(std::move(recognition)),
       tracker_scale_denom_(1 << std::clamp(tracker_config.scale_level, 0, 3)),

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -39,7 +40,8 @@ class TrackingPipeline {
   TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>> cameras, const RigCalibration& rig,
                    const tracker::TrackerConfig& tracker_config, PipelineOptions options,
                    RecognitionSetup recognition = {},
-                   std::unique_ptr<FieldRecorder> recorder = nullptr);
+                   std::unique_ptr<FieldRecorder> recorder = nullptr,
+                   std::optional<tracker::SkinModel> skin = std::nullopt);  // none: built-in
   ~TrackingPipeline();
   TrackingPipeline(const TrackingPipeline&) = delete;
   TrackingPipeline& operator=(const TrackingPipeline&) = delete;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <random>
 
@@ -65,35 +66,32 @@ const HalvedSkinLookup& lookup() {
   return halved;
 }
 
-TEST(HalvedSkin, ScalarRowOfOneBlockIsTheCellOfItsRoundedMeans) {
-  // Blue 10, 11, 12, 14: rounded means of the rows 11 and 13, then 12 (cell 1); green 40..43
-  // gives 41 and 43, then 42 (cell 5); red 200 everywhere (cell 25).
+TEST(HalvedSkin, ScalarRowOfOneBlockIsTheBitOfItsRoundedMeans) {
+  // Blue 10, 11, 12, 14: rounded means of the rows 11 and 13, then 12; green 40..43 gives 41 and
+  // 43, then 42; red 200 everywhere. Colour (12, 42, 200): brick 3 | 10 << 6 | 50 << 12, bit
+  // 0 | 2 << 2 | 0 << 4 = 8.
   const std::uint8_t top[6] = {10, 40, 200, 11, 42, 200};
   const std::uint8_t bottom[6] = {12, 41, 200, 14, 43, 200};
-  std::vector<std::uint8_t> cells(kColourCellCount, 0);
-  std::vector<std::uint64_t> colours((1u << 24) / 64, 0);
-  cells[1 | (5 << 5) | (25 << 10)] = 255;
-  std::uint8_t mask = 0;
-  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
-  EXPECT_EQ(mask, 255);
-  // In a mixed cell the exact colour (12, 42, 200) decides: bit 12 | 42 << 8 | 200 << 16.
-  cells[1 | (5 << 5) | (25 << 10)] = kMixedCell;
-  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  std::vector<std::uint64_t> bricks(kColourBrickCount, 0);
+  const SkinCells table{bricks.data()};
+  std::uint8_t mask = 1;
+  bricks[3 | (10 << 6) | (50 << 12)] = ~(std::uint64_t{1} << 8);  // every other colour is skin
+  scalar::skin_row_bgr(top, bottom, 1, table, &mask);
   EXPECT_EQ(mask, 0);
-  const std::uint32_t colour = 12 | (42 << 8) | (200 << 16);
-  colours[colour >> 6] |= std::uint64_t{1} << (colour & 63);
-  scalar::skin_row_bgr(top, bottom, 1, {cells.data(), colours.data()}, &mask);
+  bricks[3 | (10 << 6) | (50 << 12)] = std::uint64_t{1} << 8;
+  scalar::skin_row_bgr(top, bottom, 1, table, &mask);
   EXPECT_EQ(mask, 255);
 }
 
 TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
   std::mt19937 rng(3);
-  // Random kinds, a third of them mixed, and random colour bits.
-  std::vector<std::uint8_t> cells(kColourCellCount);
-  for (std::uint8_t& c : cells) c = std::array<std::uint8_t, 3>{0, 255, kMixedCell}[rng() % 3];
-  std::vector<std::uint64_t> colours((1u << 24) / 64);
-  for (std::uint64_t& word : colours) word = (std::uint64_t{rng()} << 32) | rng();
-  const SkinCells table{cells.data(), colours.data()};
+  // Random bits, and a third of the bricks all skin or all not (a model's inside and outside).
+  std::vector<std::uint64_t> bricks(kColourBrickCount);
+  for (std::uint64_t& word : bricks) {
+    const unsigned kind = rng() % 3;
+    word = kind == 0 ? 0 : (kind == 1 ? ~std::uint64_t{0} : (std::uint64_t{rng()} << 32) | rng());
+  }
+  const SkinCells table{bricks.data()};
   for (const int width : {1, 7, 8, 9, 37, 320}) {
     std::vector<std::uint8_t> top(6 * width), bottom(6 * width), u(width), v(width);
     for (auto* row : {&top, &bottom, &u, &v}) {
@@ -103,6 +101,12 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
     skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
     scalar::skin_row_bgr(top.data(), bottom.data(), width, table, scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", " << skin_row_variant();
+#if defined(__x86_64__)
+    if (ssse3::available()) {
+      ssse3::skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", ssse3";
+    }
+#endif
     skin_row_yuyv(top.data(), bottom.data(), width, table, vector.data());
     scalar::skin_row_yuyv(top.data(), bottom.data(), width, table, scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "YUYV, width " << width << ", " << skin_row_variant();
@@ -111,6 +115,59 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
                           scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "I420, width " << width << ", " << skin_row_variant();
   }
+}
+
+// A table whose skin colours all pass the red-chroma gate lets the vector BGR rows skip blocks
+// that fail it; the rows must still equal the scalar definition, which never looks at the gate.
+TEST(HalvedSkin, GatedBgrRowsEqualTheScalarDefinition) {
+  std::mt19937 rng(5);
+  std::vector<std::uint64_t> bricks(kColourBrickCount);
+  for (std::uint64_t& word : bricks) word = (std::uint64_t{rng()} << 32) | rng();
+  for (int b = 0; b < 256; ++b) {
+    for (int g = 0; g < 256; ++g) {
+      for (int r = 0; r < 256; ++r) {
+        const auto b8 = static_cast<std::uint8_t>(b), g8 = static_cast<std::uint8_t>(g),
+                   r8 = static_cast<std::uint8_t>(r);
+        if (!red_chroma_gate(b8, g8, r8)) {
+          bricks[colour_brick(b8, g8, r8)] &= ~(std::uint64_t{1} << brick_bit(b8, g8, r8));
+        }
+      }
+    }
+  }
+  const SkinCells gated{bricks.data(), true};
+  for (const int width : {8, 9, 37, 320}) {
+    std::vector<std::uint8_t> top(6 * width), bottom(6 * width);
+    // Blocks of 16 input pixels alternate between reddish (most pass) and random (most fail).
+    for (auto* row : {&top, &bottom}) {
+      for (int i = 0; i < 2 * width; ++i) {
+        std::uint8_t* p = row->data() + 3 * i;
+        for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(rng());
+        if ((i / 16) % 2 == 0) p[2] = static_cast<std::uint8_t>(std::max(p[0], p[1]) | 0xC0);
+      }
+    }
+    std::vector<std::uint8_t> vector(width), scalar_mask(width);
+    scalar::skin_row_bgr(top.data(), bottom.data(), width, gated, scalar_mask.data());
+    ASSERT_GT(std::count(scalar_mask.begin(), scalar_mask.end(), 255), 0) << width;
+    skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
+    EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", " << skin_row_variant();
+#if defined(__x86_64__)
+    if (ssse3::available()) {
+      ssse3::skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", ssse3";
+    }
+#endif
+  }
+}
+
+// A model that calls grey skin breaks the gate's premise: the lookup must not use it.
+TEST(HalvedSkin, ModelOutsideTheGateIsNotGated) {
+  const SkinModel everything(1, 1, {1.f});
+  const SkinLookup colours(everything, 0.5f);
+  const HalvedSkinLookup halved(colours);
+  const cv::Mat grey(8, 32, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::Mat mask;
+  halved.mask_half(grey, ImageFormat::bgr, mask);
+  EXPECT_EQ(cv::countNonZero(mask), 4 * 16);
 }
 
 // Fraction of mask pixels where the fused lookup and the float reference disagree.
