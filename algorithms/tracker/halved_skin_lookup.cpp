@@ -118,9 +118,9 @@ void HalvedSkinLookup::mask_yuv(const cv::Mat& image, ImageFormat format, cv::Ma
   }
   const cv::Size picture = picture_size(image, format);
   mask.create(picture, CV_8U);
-  const SkinCells yuv{yuv_cells_.data(), yuv_colours_.data()};
+  const SkinCells yuv{yuv_bricks_.data()};
   const auto decide = [&](std::uint8_t y, std::uint8_t u, std::uint8_t v) {
-    return skin_of(yuv, colour_cell(y, u, v), y, u, v);
+    return skin_of(yuv, y, u, v);
   };
   const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
   const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
