@@ -130,8 +130,8 @@ CameraSetup replay_setup(const DaemonConfig& config) {
   std::vector<std::unique_ptr<drivers::Camera>> cameras;
   for (std::size_t i = 0; i < recording->info().cameras.size(); ++i) {
     std::unique_ptr<drivers::Camera> camera = std::make_unique<drivers::ReplayCamera>(
-        recording, i, drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed, true},
-        clock);
+        recording, i,
+        drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed, true}, clock);
     if (config.replay_hold_after_frames > 0) {
       camera = std::make_unique<HoldingCamera>(std::move(camera), config.replay_hold_after_frames);
     }
