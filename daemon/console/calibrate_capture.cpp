@@ -71,6 +71,13 @@ std::optional<LiveCaptureEnd> LiveIntrinsicCapture::step(std::chrono::millisecon
   }
   if (!frame_to_gray(frame_, gray_)) return LiveCaptureEnd::camera_lost;
   ++frames_;
+  // The daemon's cameras may deliver a frame or two shrunk for the tracker before the full size
+  // the capture asks for arrives: a larger frame before any view was kept starts the session
+  // again at its size.
+  if (session_ && session_->accepted_views() == 0 &&
+      gray_.size().area() > session_->image_size().area()) {
+    session_.reset();
+  }
   if (!session_) session_.emplace(board_, gray_.size(), options_.session);
   if (gray_.size() != session_->image_size()) return std::nullopt;  // a mode change mid-way
   const calibration::BoardDetection detection =

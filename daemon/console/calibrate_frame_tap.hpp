@@ -23,6 +23,9 @@ class FrameTap : public std::enable_shared_from_this<FrameTap> {
   void publish(std::size_t camera, const drivers::CameraFrame& frame);
   // A Camera whose next() returns the frames published from now on; watching ends with it.
   std::unique_ptr<drivers::Camera> watch(std::size_t camera);
+  // Whether a calibration or self-test is watching `camera`: the capture thread then asks for
+  // full-size frames, since the calibration is for the cameras' full size.
+  bool watched(std::size_t camera) const { return slots_[camera]->watchers.load() > 0; }
 
  private:
   friend class TappedCamera;

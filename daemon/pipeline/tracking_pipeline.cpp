@@ -130,7 +130,9 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
   int scale_denom = 0;
   bool primed = false;
   while (!stopping_) {
-    const int wanted = recorder_ && recorder_->wants_full_size() ? 1 : tracker_scale_denom_;
+    const bool full_size = (recorder_ && recorder_->wants_full_size()) ||
+                           (options_.frame_tap && options_.frame_tap->watched(camera_index));
+    const int wanted = full_size ? 1 : tracker_scale_denom_;
     if (wanted != scale_denom) camera.request_scale(scale_denom = wanted);
     if (frame.image.empty()) {
       if (auto reused = recycled_[camera_index]->pop_for(std::chrono::milliseconds(0))) {

@@ -99,6 +99,29 @@ TEST(CalibrationLiveCapture, KeepsStillDistinctViewsAndStopsAtTheTarget) {
       << capture.progress_text();
 }
 
+// The daemon's cameras shrink frames for the tracker until the capture's request for full size
+// takes effect: a first half-size frame must not fix the calibration's image size.
+TEST(CalibrationLiveCapture, AShrunkFirstFrameDoesNotSetTheImageSize) {
+  const std::vector<cv::Mat> views = rendered_views(6);
+  const cv::Mat empty(views[0].size(), CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::Mat shrunk;
+  cv::resize(views[0], shrunk, {}, 0.5, 0.5, cv::INTER_AREA);
+  std::vector<cv::Mat> frames{shrunk};
+  for (const cv::Mat& view : views) {
+    for (int i = 0; i < 10; ++i) frames.push_back(view);
+    frames.push_back(empty);
+  }
+  ScriptedCamera camera(frames);
+  LiveCaptureOptions options;
+  options.target_views = 4;
+  options.require_coverage = false;
+  LiveIntrinsicCapture capture(camera, kBoard, options);
+  EXPECT_EQ(run_to_end(capture), LiveCaptureEnd::enough_views);
+  EXPECT_EQ(capture.kept_views(), 4);
+  ASSERT_NE(capture.session(), nullptr);
+  EXPECT_EQ(capture.session()->image_size(), views[0].size());
+}
+
 TEST(CalibrationLiveCapture, AMovingBoardIsNeverTaken) {
   const cv::Mat view = rendered_views(1).front();
   std::vector<cv::Mat> frames;
