@@ -13,8 +13,19 @@ if(CMAKE_CROSSCOMPILING)
          FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
                           WORLD_READ WORLD_EXECUTE)
   endforeach()
+  # Rendering a recording under the emulator takes many minutes, and the recordings only feed
+  # the tests, so their fixtures render with a native build's handgrid when one is named (the
+  # aarch64 preset names build/release, which also provides HANDGRID_SHARE_FROM).
+  set(HANDGRID_NATIVE_BIN_DIR "" CACHE PATH
+      "bin folder of a native build whose handgrid renders the tests' simulated recordings")
+  if(HANDGRID_NATIVE_BIN_DIR)
+    set(HANDGRID_TEST_SIMULATOR ${HANDGRID_NATIVE_BIN_DIR}/handgrid)
+  else()
+    set(HANDGRID_TEST_SIMULATOR ${HANDGRID_TEST_BIN_DIR}/handgrid)
+  endif()
 else()
   set(HANDGRID_TEST_BIN_DIR ${PROJECT_BINARY_DIR}/bin)
+  set(HANDGRID_TEST_SIMULATOR ${HANDGRID_TEST_BIN_DIR}/handgrid)
 endif()
 
 # handgrid_add_test(NAME SOURCES ... LIBS ... [PROPERTIES ...]); PROPERTIES are CTest test
@@ -43,6 +54,7 @@ add_subdirectory(tree)
 add_subdirectory(calibration)
 add_subdirectory(packaging)
 add_subdirectory(fuzz)
+add_subdirectory(arm64)
 # The test VM boots the host's x86-64 kernel; a cross build's binaries cannot run in it.
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(vm)
