@@ -2,7 +2,7 @@
 # in its own process, so they cannot share one made inside the test binary).
 set(HANDGRID_PROGRAMS_RECORDING ${CMAKE_CURRENT_BINARY_DIR}/programs-recording)
 add_test(NAME Programs.SimulateShortRecording
-         COMMAND sh -c "rm -rf '${HANDGRID_PROGRAMS_RECORDING}' && '${HANDGRID_TEST_BIN_DIR}/handgrid' simulate --out '${HANDGRID_PROGRAMS_RECORDING}' --seconds 1.5 --seed 7 --jpeg")
+         COMMAND sh -c "rm -rf '${HANDGRID_PROGRAMS_RECORDING}' && '${HANDGRID_TEST_SIMULATOR}' simulate --out '${HANDGRID_PROGRAMS_RECORDING}' --seconds 1.5 --seed 7 --jpeg")
 set_tests_properties(Programs.SimulateShortRecording PROPERTIES FIXTURES_SETUP programs_recording)
 
 handgrid_add_test(handgrid_programs_tests SOURCES programs_test.cpp LIBS handgrid_formats

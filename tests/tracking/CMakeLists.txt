@@ -1,7 +1,7 @@
 # The tracker's accuracy floor on a short simulated recording, rendered once before the test.
 set(HANDGRID_TRACKING_RECORDING ${CMAKE_CURRENT_BINARY_DIR}/tracking-recording)
 add_test(NAME Tracking.SimulateShortRecording
-         COMMAND sh -c "rm -rf '${HANDGRID_TRACKING_RECORDING}' && '${HANDGRID_TEST_BIN_DIR}/handgrid' simulate --out '${HANDGRID_TRACKING_RECORDING}' --seconds 1.5 --seed 102 --rig 1 --skin-tone 3 --jpeg")
+         COMMAND sh -c "rm -rf '${HANDGRID_TRACKING_RECORDING}' && '${HANDGRID_TEST_SIMULATOR}' simulate --out '${HANDGRID_TRACKING_RECORDING}' --seconds 1.5 --seed 102 --rig 1 --skin-tone 3 --jpeg")
 set_tests_properties(Tracking.SimulateShortRecording PROPERTIES FIXTURES_SETUP tracking_recording)
 
 handgrid_add_test(handgrid_tracking_accuracy_tests
