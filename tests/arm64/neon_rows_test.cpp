@@ -102,9 +102,8 @@ TEST(SimdRows, ExtremeAndHalfwayValuesRoundAsTheScalarRows) {
 
 // The simulated scene at the camera's size, blurred and noisy like a sensor picture.
 cv::Mat simulated_frame(const CameraCalibration& camera) {
-  cv::Mat image = test::render_cubes(camera, {640, 480},
-                                     {{0.55, 0.10, 0.12}, {1.12, 0.18, 0.09}, {0.85, 0.3, 0.2}},
-                                     0.06);
+  cv::Mat image = test::render_cubes(
+      camera, {640, 480}, {{0.55, 0.10, 0.12}, {1.12, 0.18, 0.09}, {0.85, 0.3, 0.2}}, 0.06);
   cv::GaussianBlur(image, image, {5, 5}, 1.2);
   cv::Mat noise(image.size(), CV_8UC3);
   cv::RNG rng(13);
