@@ -84,6 +84,26 @@ TEST(DebPackage, ConfigurationIsAConffile) {
   EXPECT_TRUE(fs::exists(dir / "postinst"));
 }
 
+// The ELF header's e_machine (bytes 18-19, little-endian) of each packaged program: 183 is
+// EM_AARCH64, 62 EM_X86_64. A cross build that packed host programs, or the reverse, fails here.
+TEST(DebPackage, ProgramsAreBuiltForThePackageArchitecture) {
+  const int expected_machine = std::string(HANDGRID_DEB_ARCH) == "arm64" ? 183 : 62;
+  const fs::path dir = fs::path(::testing::TempDir()) / "deb_files";
+  fs::remove_all(dir);
+  const CommandRun unpack = run("dpkg-deb -x '" + package().string() + "' '" + dir.string() + "'");
+  ASSERT_EQ(unpack.exit_code, 0) << unpack.output;
+  for (const char* program : {"usr/bin/handgridd", "usr/bin/handgrid"}) {
+    const std::string bytes = read_file(dir / program);
+    ASSERT_GT(bytes.size(), 20u) << program;
+    EXPECT_EQ(bytes[0], '\x7f') << program;
+    EXPECT_EQ(bytes.substr(1, 3), "ELF") << program;
+    const int machine =
+        static_cast<unsigned char>(bytes[18]) | (static_cast<unsigned char>(bytes[19]) << 8);
+    EXPECT_EQ(machine, expected_machine)
+        << program << " in the " << HANDGRID_DEB_ARCH << " package";
+  }
+}
+
 #if HANDGRID_NATIVE_BUILD
 // dpkg installs into an empty root with its own database; the maintainer scripts run outside a
 // chroot with DPKG_ROOT set, so postinst must create the user in that root and nowhere else.
