@@ -13,6 +13,12 @@ if(CMAKE_CROSSCOMPILING)
          FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
                           WORLD_READ WORLD_EXECUTE)
   endforeach()
+  # Runs any aarch64 program given as its first argument (e.g. an installed copy) the same way.
+  file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/emulated-run
+       CONTENT "#!/bin/sh\nexec \"${emulator_words}\" \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                        WORLD_READ WORLD_EXECUTE)
+  set(HANDGRID_TEST_RUN_PREFIX "${PROJECT_BINARY_DIR}/emulated-run ")
   # Rendering a recording under the emulator takes many minutes, and the recordings only feed
   # the tests, so their fixtures render with a native build's handgrid when one is named (the
   # aarch64 preset names build/release, which also provides HANDGRID_SHARE_FROM).
@@ -25,6 +31,7 @@ if(CMAKE_CROSSCOMPILING)
   endif()
 else()
   set(HANDGRID_TEST_BIN_DIR ${PROJECT_BINARY_DIR}/bin)
+  set(HANDGRID_TEST_RUN_PREFIX "")
   set(HANDGRID_TEST_SIMULATOR ${HANDGRID_TEST_BIN_DIR}/handgrid)
 endif()
 

@@ -10,7 +10,7 @@
 
 namespace {
 
-const std::filesystem::path kHandgrid = std::filesystem::path(HANDGRID_BUILD_DIR) / "bin/handgrid";
+const std::filesystem::path kHandgrid = std::filesystem::path(HANDGRID_BIN_DIR) / "handgrid";
 const std::filesystem::path kSamples = "/usr/share/doc/opencv-doc/examples/data";
 
 struct ProgramRun {

@@ -8,6 +8,8 @@ set_tests_properties(Programs.SimulateShortRecording PROPERTIES FIXTURES_SETUP p
 handgrid_add_test(handgrid_programs_tests SOURCES programs_test.cpp LIBS handgrid_formats
                   PROPERTIES FIXTURES_REQUIRED programs_recording)
 target_compile_definitions(handgrid_programs_tests PRIVATE
-  HANDGRID_PROGRAMS_RECORDING="${HANDGRID_PROGRAMS_RECORDING}")
+  HANDGRID_PROGRAMS_RECORDING="${HANDGRID_PROGRAMS_RECORDING}"
+  HANDGRID_TEST_RUN_PREFIX="${HANDGRID_TEST_RUN_PREFIX}"
+  HANDGRID_TEST_SIMULATOR="${HANDGRID_TEST_SIMULATOR}")
 # The programs under test must be built before the tests run.
 add_dependencies(handgrid_programs_tests handgrid handgridd)

@@ -82,7 +82,8 @@ TEST(Programs, SimulateWritesARecordingTheReaderAccepts) {
 
 TEST(Programs, SimulateIsDeterministicForASeed) {
   const auto again = fresh_dir("recording_again");
-  const ProgramRun r = run_program((kBin / "handgrid").string() + " simulate --out " +
+  // The same program as the fixture's (a cross build's fixture renders natively).
+  const ProgramRun r = run_program(std::string(HANDGRID_TEST_SIMULATOR) + " simulate --out " +
                                    again.string() + " --seconds 0.2 --seed 7 --jpeg");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto a = formats::RecordingReader::open(short_recording());
@@ -158,8 +159,10 @@ TEST(Programs, InstallGivesTheDocumentedLayout) {
         "lib/systemd/system/handgridd.service"}) {
     EXPECT_TRUE(std::filesystem::exists(prefix / file)) << file;
   }
-  // The installed daemon finds its installed configuration and recording by itself.
-  const ProgramRun check = run_program((prefix / "bin" / "handgridd").string() + " --check-config");
+  // The installed daemon finds its installed configuration and recording by itself (a cross
+  // build's copy runs under the emulator: HANDGRID_TEST_RUN_PREFIX).
+  const ProgramRun check = run_program(std::string(HANDGRID_TEST_RUN_PREFIX) +
+                                       (prefix / "bin" / "handgridd").string() + " --check-config");
   EXPECT_EQ(check.exit_code, 0) << check.output;
   EXPECT_NE(check.output.find((prefix / "etc/handgrid/handgrid.yaml").string()), std::string::npos)
       << check.output;

@@ -59,8 +59,8 @@ class HandgriddOverModbus : public ::testing::Test {
         << "      port: " << port_ << "\n      write_allowlist: [127.0.0.1]\n"
         << "    heartbeat_timeout_s: 0\n";
     daemon_ = std::make_unique<test::BackgroundProcess>(
-        std::string(HANDGRID_BUILD_DIR) + "/bin/handgridd --config " +
-        (dir_ / "handgrid.yaml").string() + " > " + (dir_ / "daemon.log").string() + " 2>&1");
+        std::string(HANDGRID_BIN_DIR) + "/handgridd --config " + (dir_ / "handgrid.yaml").string() +
+        " > " + (dir_ / "daemon.log").string() + " 2>&1");
   }
   void TearDown() override {
     daemon_.reset();
