@@ -1,11 +1,9 @@
 // The vector rows of the fused halving and skin lookup (NEON on AArch64, SSE2 on x86-64) held bit
 // for bit to their scalar definition, on the inputs where vector code goes wrong: every row
 // length around the 8-pixel step, extreme values where rounding and widening matter, and frames
-// of the simulated scene with the real colour-cell table. In the aarch64 build these run as
+// of the simulated scene. In the aarch64 build these run as
 // aarch64 code under qemu-aarch64, so they check the NEON rows the board runs.
-#include "algorithms/tracker/halved_skin_lookup.hpp"
 #include "algorithms/tracker/halved_skin_rows.hpp"
-#include "algorithms/tracker/skin_model.hpp"
 #include "tests/algorithms/tracker_test_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -20,19 +18,16 @@
 namespace handgrid::tracker {
 namespace {
 
-// Random colour bits: the exact-colour read of mixed cells then decides differently from the
-// cell kinds, so a wrong channel order or a wrong mean shows.
+// Random skin bits for every colour: neighbouring colours then decide differently, so a wrong
+// channel order or a mean off by one shows in the mask.
 std::vector<std::uint64_t> random_colour_bits(std::mt19937& rng) {
-  std::vector<std::uint64_t> colours((1u << 24) / 64);
-  for (std::uint64_t& word : colours) word = (std::uint64_t{rng()} << 32) | rng();
-  return colours;
+  std::vector<std::uint64_t> bricks(kColourBrickCount);
+  for (std::uint64_t& word : bricks) word = (std::uint64_t{rng()} << 32) | rng();
+  return bricks;
 }
 
-// Every cell mixed: every pixel's answer is its exact colour's bit, so every mean is checked.
-SkinCells all_mixed(const std::vector<std::uint64_t>& colours) {
-  static const std::vector<std::uint8_t> mixed(kColourCellCount, kMixedCell);
-  return {mixed.data(), colours.data()};
-}
+// The random table without the red-chroma gate, which holds only for tables of real skin.
+SkinCells all_mixed(const std::vector<std::uint64_t>& bricks) { return {bricks.data()}; }
 
 struct Rows {
   std::vector<std::uint8_t> top, bottom, u, v;
@@ -112,14 +107,12 @@ cv::Mat simulated_frame(const CameraCalibration& camera) {
   return image;
 }
 
-TEST(SimdRows, SimulatedFramesWithTheRealCellTableEqualTheScalarRows) {
-  static const SkinLookup colours_of_model(SkinModel::default_model(), 0.4f);
-  const HalvedSkinLookup lookup(colours_of_model);
+TEST(SimdRows, SimulatedFramesEqualTheScalarRows) {
   std::mt19937 rng(17);
   const std::vector<std::uint64_t> colours = random_colour_bits(rng);
-  const SkinCells bgr_table{lookup.bgr_cells().data(), colours.data()};
-  const SkinCells yuv_table{lookup.yuv_cells().data(), colours.data()};
-  std::array<int, 256> pixels_of_kind{};
+  const SkinCells bgr_table = all_mixed(colours);
+  const SkinCells yuv_table = all_mixed(colours);
+  std::array<int, 256> pixels_of_answer{};
   for (const CameraCalibration& camera : test::front_and_side_rig().cameras) {
     const cv::Mat bgr = simulated_frame(camera);
     cv::Mat i420, yuyv;
@@ -147,13 +140,7 @@ TEST(SimdRows, SimulatedFramesWithTheRealCellTableEqualTheScalarRows) {
       scalar::skin_row_bgr(bgr.ptr(2 * y), bgr.ptr(2 * y + 1), half_w, bgr_table,
                            scalar_mask.data());
       ASSERT_EQ(vector, scalar_mask) << "BGR " << row;
-      for (int x = 0; x < half_w; ++x) {
-        const std::uint8_t* t = bgr.ptr(2 * y) + 6 * x;
-        const std::uint8_t* b = bgr.ptr(2 * y + 1) + 6 * x;
-        std::uint8_t c[3];
-        for (int k = 0; k < 3; ++k) c[k] = rounded_mean(t[k], b[k], t[k + 3], b[k + 3]);
-        ++pixels_of_kind[bgr_table.cells[colour_cell(c[0], c[1], c[2])]];
-      }
+      for (const std::uint8_t answer : scalar_mask) ++pixels_of_answer[answer];
       skin_row_yuyv(yuyv.ptr(2 * y), yuyv.ptr(2 * y + 1), half_w, yuv_table, vector.data());
       scalar::skin_row_yuyv(yuyv.ptr(2 * y), yuyv.ptr(2 * y + 1), half_w, yuv_table,
                             scalar_mask.data());
@@ -166,10 +153,10 @@ TEST(SimdRows, SimulatedFramesWithTheRealCellTableEqualTheScalarRows) {
       ASSERT_EQ(vector, scalar_mask) << "I420 " << row;
     }
   }
-  // The scene reaches skin, non-skin and mixed cells, so every kind of answer was compared.
-  EXPECT_GT(pixels_of_kind[255], 1000);
-  EXPECT_GT(pixels_of_kind[0], 1000);
-  EXPECT_GT(pixels_of_kind[kMixedCell], 1000);
+  // Both answers were compared many times.
+  EXPECT_GT(pixels_of_answer[255], 1000);
+  EXPECT_GT(pixels_of_answer[0], 1000);
+  EXPECT_EQ(pixels_of_answer[0] + pixels_of_answer[255], 2 * 320 * 240);
 }
 
 }  // namespace
