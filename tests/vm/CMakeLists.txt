@@ -49,6 +49,12 @@ target_compile_definitions(handgrid_vm_camera_tests PRIVATE
   HANDGRID_TOOL="$<TARGET_FILE:handgrid>")
 add_dependencies(handgrid_vm_camera_tests handgrid)
 
+# ENOSPC from VIDIOC_STREAMON, as a full USB 2 bus gives, injected at the ioctl boundary under the
+# real V4L2 back end on vivid; its own binary, since it replaces ioctl() for the whole process.
+handgrid_add_vm_test(handgrid_vm_usb_bandwidth_tests
+  SOURCES usb_bandwidth_test.cpp v4l2_device.cpp
+  LIBS handgrid_drivers)
+
 # handgridd itself on the embedded replay with CAN on vcan0 and the lights on gpio-sim.
 handgrid_add_vm_test(handgrid_vm_daemon_outputs_tests
   SOURCES daemon_outputs_test.cpp sim_pin_recording.cpp gpio_sim_pin.cpp)
