@@ -5,6 +5,7 @@ add_library(handgrid_daemon
   console/calibrate_capture.cpp
   console/calibrate_command.cpp
   console/calibrate_frame_tap.cpp
+  console/cams_command.cpp
   console/command_interpreter.cpp
   console/console_session.cpp
   console/daemon_console.cpp

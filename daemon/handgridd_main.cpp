@@ -3,6 +3,7 @@
 #include "base/command_line.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/config/live_config.hpp"
+#include "daemon/console/cams_command.hpp"
 #include "daemon/console/daemon_console.hpp"
 #include "daemon/console/record_command.hpp"
 #include "daemon/daemon_setup.hpp"
@@ -122,6 +123,13 @@ int run(const std::vector<std::string>& args) {
   outputs.start();
   d::DaemonConsole console(live, outputs, options.frame_tap);
   console.add_command(d::record_command(*tracking.recorder()));
+  console.add_command(d::cams_command(
+      [&tracking] { return tracking.camera_reports(); },
+      [&outputs] {
+        const d::PipelineSnapshot snapshot = outputs.report().snapshot;
+        return d::PairingCounters{snapshot.capture_dropped, snapshot.unpaired_dropped};
+      },
+      [] { return std::chrono::steady_clock::now(); }));
   console.start();
   tracking.start();
   // READY=1 once the cameras are open and the loop runs: systemd (Type=notify) starts the units

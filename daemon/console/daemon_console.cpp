@@ -158,16 +158,6 @@ void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& 
                    [report](const std::vector<std::string>&) {
                      return text(render_top_view(report().snapshot.grid));
                    }});
-  interpreter.add({"cams", "cams", "frames dropped by capture and left unpaired", false,
-                   [report, live](const std::vector<std::string>&) {
-                     const auto r = report();
-                     const bool replay =
-                         live == nullptr || live->started().camera_backend == CameraBackend::replay;
-                     return text(
-                         "backend: " + std::string(replay ? "replay" : "live") +
-                         "\ndropped by capture: " + std::to_string(r.snapshot.capture_dropped) +
-                         "\nleft unpaired: " + std::to_string(r.snapshot.unpaired_dropped) + "\n");
-                   }});
   interpreter.add({"outputs", "outputs", "Modbus, CAN and lights: counters and state", false,
                    [report](const std::vector<std::string>&) { return text(report().outputs); }});
   interpreter.add({"log", "log level [LEVEL]",

@@ -1,5 +1,6 @@
 // The daemon's diagnostics console: the commands a field engineer types (status, hands,
-// actions, grid, cams, outputs, config, log, reset, version) over the configured UART or the
+// actions, grid, outputs, config, log, reset, version here; cams, record, calibrate and selftest
+// from the parts whose state they show) over the configured UART or the
 // daemon's stdin, on a thread of its own that reads only published copies of the appliance's
 // state.
 #pragma once

@@ -32,6 +32,7 @@ class HoldingCamera : public drivers::Camera {
     return status;
   }
   bool is_live() const override { return source_->is_live(); }
+  void request_scale(int scale_denom) override { source_->request_scale(scale_denom); }
   drivers::CameraHealth health() const override { return source_->health(); }
 
  private:

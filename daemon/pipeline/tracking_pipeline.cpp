@@ -113,6 +113,12 @@ std::vector<drivers::CameraHealth> TrackingPipeline::camera_health() const {
   return health;
 }
 
+std::vector<CameraReport> TrackingPipeline::camera_reports() const {
+  std::vector<CameraReport> reports;
+  for (const auto& camera : cameras_) reports.push_back({camera->name(), camera->health()});
+  return reports;
+}
+
 bool TrackingPipeline::wait_unless_stopping(std::chrono::milliseconds delay) const {
   const auto until = std::chrono::steady_clock::now() + delay;
   while (!stopping_ && std::chrono::steady_clock::now() < until) {

@@ -6,6 +6,7 @@
 #include "algorithms/recognition/workflow_decoding.hpp"
 #include "algorithms/tracker/hand_tracker.hpp"
 #include "daemon/console/calibrate_frame_tap.hpp"
+#include "daemon/console/cams_command.hpp"
 #include "daemon/pipeline/frame_queue.hpp"
 #include "daemon/pipeline/pipeline_snapshot.hpp"
 #include "daemon/pipeline/snapshot_buffer.hpp"
@@ -54,6 +55,8 @@ class TrackingPipeline {
   const PipelineSnapshot& snapshot() { return snapshots_.latest(); }
   // Each camera's state (streaming, lost, reopening), frames and drops; any thread.
   std::vector<drivers::CameraHealth> camera_health() const;
+  // The same with each camera's name (device path), for the console's `cams`.
+  std::vector<CameraReport> camera_reports() const;
   // The field recorder the console starts and stops; null when the pipeline has none.
   FieldRecorder* recorder() { return recorder_.get(); }
 

@@ -44,6 +44,26 @@ TEST(ReplayCamera, DeliversFramesInOrderWithRecordedTimes) {
   EXPECT_EQ(camera.name(), "replay:cam1");
 }
 
+// What the console's `cams` and the health state machine read: streaming with the frames
+// delivered while started, and nothing to report (never "lost") before start and after stop.
+TEST(ReplayCamera, HealthCountsDeliveredFramesWhileStarted) {
+  auto recording = std::make_shared<const formats::RecordingReader>(
+      formats::RecordingReader::open(make_recording("health", 3)));
+  ReplayCamera camera(recording, 0, {false, false}, std::make_shared<const ReplayClock>());
+  EXPECT_EQ(camera.health().state, CameraState::unknown);
+  camera.start();
+  CameraFrame frame;
+  ASSERT_EQ(camera.next(frame, std::chrono::milliseconds(10)), CaptureStatus::frame);
+  ASSERT_EQ(camera.next(frame, std::chrono::milliseconds(10)), CaptureStatus::frame);
+  const CameraHealth health = camera.health();
+  EXPECT_EQ(health.state, CameraState::streaming);
+  EXPECT_EQ(health.frames, 2u);
+  EXPECT_EQ(health.detail, "replaying cam0 as fast as it is taken");
+  camera.stop();
+  EXPECT_EQ(camera.health().state, CameraState::unknown);
+  EXPECT_EQ(camera.health().frames, 2u);
+}
+
 TEST(ReplayCamera, LoopingKeepsTimeMonotonic) {
   auto recording = std::make_shared<const formats::RecordingReader>(
       formats::RecordingReader::open(make_recording("loop", 2)));

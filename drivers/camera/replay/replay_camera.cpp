@@ -85,6 +85,18 @@ void ReplayCamera::start() { running_ = true; }
 
 void ReplayCamera::stop() { running_ = false; }
 
+CameraHealth ReplayCamera::health() const {
+  CameraHealth health;
+  // A replay cannot fail; before start() and after stop() it says nothing (unknown), so that the
+  // health state machine never reads a replay being set up or taken down as a lost camera.
+  health.state = running_ ? CameraState::streaming : CameraState::unknown;
+  health.frames = delivered_;
+  health.detail = std::string("replaying ") + recording_->info().cameras[camera_index_] +
+                  (options_.recorded_speed ? " at the recorded rate" : " as fast as it is taken") +
+                  (options_.loop ? ", looping" : "");
+  return health;
+}
+
 CaptureStatus ReplayCamera::next(CameraFrame& out, std::chrono::milliseconds timeout) {
   if (!running_) return CaptureStatus::lost;
   const auto& frames = recording_->frames();
@@ -116,6 +128,7 @@ CaptureStatus ReplayCamera::next(CameraFrame& out, std::chrono::milliseconds tim
   out.t_us = t_us;
   out.sequence = sequence_++;
   ++position_;
+  ++delivered_;
   return CaptureStatus::frame;
 }
 

@@ -5,6 +5,7 @@
 #include "drivers/camera/mjpeg/mjpeg_decoder.hpp"
 #include "formats/recording.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -42,6 +43,8 @@ class ReplayCamera : public Camera {
   CaptureStatus next(CameraFrame& out, std::chrono::milliseconds timeout) override;
   bool is_live() const override { return options_.recorded_speed; }
   void request_scale(int scale_denom) override;
+  // Streaming between start() and stop(), with the frames delivered so far.
+  CameraHealth health() const override;
 
  private:
   struct ImageFile {
@@ -57,7 +60,8 @@ class ReplayCamera : public Camera {
   std::size_t position_ = 0;         // index into the recording's frames
   std::int64_t loop_offset_us_ = 0;  // added to t_us on every pass after the first
   std::int64_t sequence_ = 0;
-  bool running_ = false;
+  std::atomic<bool> running_{false};
+  std::atomic<std::uint64_t> delivered_{0};
   // Native delivery: every frame's image file, a byte buffer as large as the largest, and the
   // JPEG decoder with the scale it was asked for.
   std::vector<ImageFile> files_;
