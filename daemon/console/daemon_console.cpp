@@ -117,17 +117,20 @@ void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& 
       {"version", "version", "the daemon's version", false,
        [](const std::vector<std::string>&) { return text("handgridd " HANDGRID_VERSION "\n"); }});
   interpreter.add(
-      {"status", "status", "state and reason, fault bits, frame rate, tracker time, uptime, config",
-       false, [report, started, live](const std::vector<std::string>&) {
+      {"status", "status",
+       "state and reason, fault bits, frame rate, uptime, time per stage, config", false,
+       [report, started, live](const std::vector<std::string>&) {
          const auto r = report();
          const auto uptime_s = std::chrono::duration_cast<std::chrono::seconds>(
                                    std::chrono::steady_clock::now() - started)
                                    .count();
-         char line[160];
+         char line[240];
          std::snprintf(line, sizeof line,
-                       "pairs %llu, %.1f fps, tracker %.2f ms per pair, uptime %lld s\n",
+                       "pairs %llu, %.1f fps, uptime %lld s\n"
+                       "per pair: tracker %.2f ms, recogniser %.2f ms, whole loop %.2f ms\n",
                        static_cast<unsigned long long>(r.snapshot.pairs_processed), r.snapshot.fps,
-                       r.snapshot.track_us * 1e-3, static_cast<long long>(uptime_s));
+                       static_cast<long long>(uptime_s), r.snapshot.track_us * 1e-3,
+                       r.snapshot.recognise_us * 1e-3, r.snapshot.loop_us * 1e-3);
          std::string out = "state: " + std::string(health_name(r.state.health)) +
                            (r.reason.empty() ? "" : " (" + r.reason + ")") +
                            "\nfaults: " + fault_names(r.state.fault_bits) + "\ntracking " +

@@ -41,6 +41,8 @@ struct PipelineSnapshot {
   std::int64_t t_us = 0;              // capture time of the last pair
   double fps = 0;                     // frame pairs per second, smoothed
   double track_us = 0;                // tracker time per pair, smoothed
+  double recognise_us = 0;            // recogniser time per pair, smoothed
+  double loop_us = 0;                 // the whole loop per pair (tracker, recogniser, hand-offs)
   HandSnapshot left;
   HandSnapshot right;
   std::uint64_t capture_dropped = 0;

@@ -206,7 +206,7 @@ void TrackingPipeline::tracking_loop() {
   std::vector<cv::Mat> images(cameras_.size());
   std::vector<tracker::ImageFormat> formats(cameras_.size());
   std::uint64_t pairs = 0;
-  double fps = 0, track_us = 0;
+  double fps = 0, track_us = 0, recognise_us = 0, loop_us = 0;
   auto last_pair_time = std::chrono::steady_clock::now();
   bool stream_ended = false;
   while (!stopping_ && !stream_ended) {
@@ -251,7 +251,17 @@ void TrackingPipeline::tracking_loop() {
       snapshot.track_us = track_us;
       copy_hand(hands.left, snapshot.left);
       copy_hand(hands.right, snapshot.right);
+      const auto recognise_begin = std::chrono::steady_clock::now();
       recognise(hands, snapshot);
+      const auto recognise_end = std::chrono::steady_clock::now();
+      recognise_us +=
+          alpha *
+          (std::chrono::duration<double, std::micro>(recognise_end - recognise_begin).count() -
+           recognise_us);
+      loop_us += alpha * (std::chrono::duration<double, std::micro>(recognise_end - begin).count() -
+                          loop_us);
+      snapshot.recognise_us = recognise_us;
+      snapshot.loop_us = loop_us;
       snapshot.capture_dropped = pairer.counters().overflow_dropped;
       for (const auto& queue : queues_) snapshot.capture_dropped += queue->dropped();
       snapshot.unpaired_dropped = pairer.counters().unpaired_dropped;
