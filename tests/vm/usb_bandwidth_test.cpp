@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "drivers/camera/v4l2/v4l2_camera.hpp"
+#include "tests/vm/camera_log.hpp"
 #include "tests/vm/v4l2_device.hpp"
 
 namespace {
@@ -67,22 +68,6 @@ using drivers::V4l2Camera;
 using drivers::V4l2CameraConfig;
 using namespace std::chrono_literals;
 
-struct Log {
-  std::vector<std::string> lines;
-  drivers::CameraLog sink() {
-    return [this](const std::string& line) {
-      std::cerr << "camera log: " << line << std::endl;
-      lines.push_back(line);
-    };
-  }
-  bool contains(const std::string& text) const {
-    for (const auto& line : lines) {
-      if (line.find(text) != std::string::npos) return true;
-    }
-    return false;
-  }
-};
-
 class UsbBandwidth : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -107,7 +92,7 @@ TEST_F(UsbBandwidth, NoSpaceOnStreamonIsExplainedAndTheFallbackStreams) {
   refused_width = 640;
   refused_height = 480;
   config_.fallbacks = {{CaptureFormat::yuyv, 640, 360, 30}};
-  Log log;
+  CameraLogLines log;
   V4l2Camera camera(config_, log.sink());
   camera.start();
   ASSERT_EQ(camera.health().state, CameraState::streaming) << camera.health().detail;
@@ -130,7 +115,7 @@ TEST_F(UsbBandwidth, WithoutAFittingModeTheCameraIsNotStreamingAndSaysWhy) {
   refused_width = 1;
   refused_height = 1;
   config_.fallbacks = {{CaptureFormat::yuyv, 640, 360, 30}};
-  Log log;
+  CameraLogLines log;
   V4l2Camera camera(config_, log.sink());
   camera.start();
   EXPECT_NE(camera.health().state, CameraState::streaming);

@@ -19,6 +19,7 @@
 #include "drivers/camera/v4l2/v4l2_camera.hpp"
 #include "drivers/camera/v4l2/v4l2_device.hpp"
 #include "drivers/camera/v4l2/v4l2_listing.hpp"
+#include "tests/vm/camera_log.hpp"
 #include "tests/vm/v4l2_device.hpp"
 
 namespace handgrid::vm {
@@ -47,22 +48,6 @@ V4l2CameraConfig vivid_config(const std::string& node) {
   config.lock_controls = false;
   return config;
 }
-
-struct Log {
-  std::vector<std::string> lines;
-  drivers::CameraLog sink() {
-    return [this](const std::string& line) {
-      std::cerr << "camera log: " << line << std::endl;  // in the case's log even if it hangs
-      lines.push_back(line);
-    };
-  }
-  bool contains(const std::string& text) const {
-    for (const auto& line : lines) {
-      if (line.find(text) != std::string::npos) return true;
-    }
-    return false;
-  }
-};
 
 // vivid's 75% colour bars: white at the left, black at the right of the middle row.
 void expect_colour_bars(const cv::Mat& bgr) {
@@ -174,7 +159,7 @@ TEST(VividCamera, FallsBackToAnOfferedModeDeliversScaledI420AndLocksGain) {
   config.scale_denom = 2;
   config.lock_controls = true;
   config.settle = 300ms;
-  Log log;
+  CameraLogLines log;
   V4l2Camera camera(config, log.sink());
   camera.start();
   ASSERT_EQ(camera.health().state, CameraState::streaming) << camera.health().detail;
@@ -255,7 +240,7 @@ TEST(VividCamera, AnUnplugMakesTheCameraLostAndStartRecoversItOnceTheDeviceIsBac
   ASSERT_FALSE(nodes.empty());
   const std::uint32_t disconnect = control_id_named(nodes[0], "Disconnect");
   ASSERT_NE(disconnect, 0u) << "vivid has no Disconnect control";
-  Log log;
+  CameraLogLines log;
   V4l2Camera camera(vivid_config(nodes[0]), log.sink());
   camera.start();
   CameraFrame frame;
