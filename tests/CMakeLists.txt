@@ -49,6 +49,7 @@ function(handgrid_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(algorithms)
 add_subdirectory(formats)
 add_subdirectory(simulator)

@@ -23,7 +23,7 @@ handgrid_add_test(handgrid_tracker_allocation_tests
   SOURCES
     tracker_test_scene.cpp
     tracker_allocation_test.cpp
-  LIBS handgrid_tracker
+  LIBS handgrid_tracker handgrid_test_counting_new
 )
 
 # Kernel benchmarks (Google Benchmark), built when the library is installed; not run by CTest.

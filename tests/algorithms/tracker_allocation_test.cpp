@@ -2,25 +2,10 @@
 // operator new of this test binary is counted.
 #include "algorithms/tracker/hand_tracker.hpp"
 #include "tests/algorithms/tracker_test_scene.hpp"
+#include "tests/support/counting_new.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handgrid::tracker {
 namespace {
@@ -40,11 +25,11 @@ TEST(TrackerAllocation, NoHeapAllocationPerFramePairAfterWarmUp) {
       test::render_rig_cubes(rig, {{0.63, 0.05, 0.07}, {1.07, 0.20, 0.14}});
   std::int64_t t_us = 0;
   for (int k = 0; k < 10; ++k, t_us += kFrame_us) tracker.update(k % 2 ? b : a, t_us);
-  const long before = allocations.load();
+  const long before = handgrid::test::allocations_so_far();
   ASSERT_GT(before, 0) << "the counting operator new is not in use";
   TrackedHands hands;
   for (int k = 0; k < 50; ++k, t_us += kFrame_us) hands = tracker.update(k % 2 ? b : a, t_us);
-  const long during = allocations.load() - before;
+  const long during = handgrid::test::allocations_so_far() - before;
   EXPECT_TRUE(hands.left.valid);
   EXPECT_TRUE(hands.right.valid);
   EXPECT_EQ(during, 0);
@@ -62,14 +47,14 @@ TEST(TrackerAllocation, NativeFormatsAllocateNothingAfterWarmUp) {
   }
   std::int64_t t_us = 0;
   for (int k = 0; k < 10; ++k, t_us += kFrame_us) tracker.update(i420, ImageFormat::i420, t_us);
-  const long before = allocations.load();
+  const long before = handgrid::test::allocations_so_far();
   TrackedHands hands;
   for (int k = 0; k < 20; ++k, t_us += kFrame_us) {
     hands = tracker.update(i420, ImageFormat::i420, t_us);
   }
   EXPECT_TRUE(hands.left.valid);
   EXPECT_TRUE(hands.right.valid);
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(handgrid::test::allocations_so_far() - before, 0);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ handgrid_add_test(handgrid_calibration_tests
 
 handgrid_add_test(handgrid_calibration_cli_tests
   SOURCES calibration_cli_test.cpp
-  LIBS opencv_core
+  LIBS opencv_core handgrid_test_program_run
 )
 # The program under test must be built before the tests run.
 add_dependencies(handgrid_calibration_cli_tests handgrid)

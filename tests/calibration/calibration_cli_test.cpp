@@ -1,11 +1,10 @@
 // `handgrid calibrate` as an integrator runs it: help on every step, intrinsics from OpenCV's
 // sample photographs, and errors that name the file and the fix.
+#include "tests/support/program_run.hpp"
+
 #include <gtest/gtest.h>
 #include <opencv2/core/persistence.hpp>
 
-#include <sys/wait.h>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
 namespace {
@@ -13,20 +12,10 @@ namespace {
 const std::filesystem::path kHandgrid = std::filesystem::path(HANDGRID_BIN_DIR) / "handgrid";
 const std::filesystem::path kSamples = "/usr/share/doc/opencv-doc/examples/data";
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using handgrid::test::ProgramRun;
 
 ProgramRun run(const std::string& arguments) {
-  ProgramRun result;
-  FILE* pipe = popen((kHandgrid.string() + " " + arguments + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return handgrid::test::run_program(kHandgrid.string() + " " + arguments);
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {

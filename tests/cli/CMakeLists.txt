@@ -5,7 +5,8 @@ add_test(NAME Programs.SimulateShortRecording
          COMMAND sh -c "rm -rf '${HANDGRID_PROGRAMS_RECORDING}' && '${HANDGRID_TEST_SIMULATOR}' simulate --out '${HANDGRID_PROGRAMS_RECORDING}' --seconds 1.5 --seed 7 --jpeg")
 set_tests_properties(Programs.SimulateShortRecording PROPERTIES FIXTURES_SETUP programs_recording)
 
-handgrid_add_test(handgrid_programs_tests SOURCES programs_test.cpp LIBS handgrid_formats
+handgrid_add_test(handgrid_programs_tests SOURCES programs_test.cpp
+                  LIBS handgrid_formats handgrid_test_program_run
                   PROPERTIES FIXTURES_REQUIRED programs_recording)
 target_compile_definitions(handgrid_programs_tests PRIVATE
   HANDGRID_PROGRAMS_RECORDING="${HANDGRID_PROGRAMS_RECORDING}"

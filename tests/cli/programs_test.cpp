@@ -3,11 +3,10 @@
 #include "formats/recording.hpp"
 #include "formats/trajectory_dataset.hpp"
 
+#include "tests/support/program_run.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -15,24 +14,10 @@
 namespace {
 
 namespace formats = handgrid::formats;
+using handgrid::test::ProgramRun;
+using handgrid::test::run_program;
 
 const std::filesystem::path kBin = HANDGRID_BIN_DIR;
-
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-ProgramRun run_program(const std::string& command) {
-  ProgramRun result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
 
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("programs_" + name);

@@ -21,7 +21,7 @@ handgrid_add_test(handgrid_pipeline_tests
   LIBS handgrid_daemon)
 handgrid_add_test(handgrid_pipeline_allocation_tests
   SOURCES pipeline_allocation_test.cpp
-  LIBS handgrid_daemon)
+  LIBS handgrid_daemon handgrid_test_counting_new)
 foreach(needed handgrid_default_recording handgrid_default_model)
   if(TARGET ${needed})
     add_dependencies(handgrid_pipeline_tests ${needed})

@@ -2,25 +2,11 @@
 // replay (JPEG read and decoded into I420), the queues, pairing, tracking, recognition and the
 // snapshot. Every global operator new of this test binary is counted, in every thread.
 #include "daemon/daemon_setup.hpp"
+#include "tests/support/counting_new.hpp"
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <thread>
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handgrid::daemon {
 namespace {
@@ -49,11 +35,11 @@ TEST(PipelineAllocation, NoHeapAllocationPerFramePairInSteadyState) {
   pipeline.start();
   // Warm-up: the frame buffers in circulation, the tracker's and the decoder's scratch.
   ASSERT_TRUE(wait_for_pairs(pipeline, 120));
-  const long before = allocations.load();
+  const long before = handgrid::test::allocations_so_far();
   const std::uint64_t first = pipeline.snapshot().pairs_processed;
   // 300 more pairs: five seconds of the recording.
   const bool reached = wait_for_pairs(pipeline, first + 300);
-  const long during = allocations.load() - before;
+  const long during = handgrid::test::allocations_so_far() - before;
   const PipelineSnapshot last = pipeline.snapshot();
   pipeline.stop();
   ASSERT_TRUE(reached);

@@ -1,12 +1,11 @@
 // The Debian package as an integrator receives it: what dpkg says of it, where its files land,
 // what installing it does to a system (a throw-away root, never this machine), and lintian.
+#include "tests/support/program_run.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,22 +14,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandRun run(const std::string& command) {
-  CommandRun result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using handgrid::test::ProgramRun;
+using handgrid::test::run_program;
 
 // Made by the Package.Build fixture (tests/packaging/CMakeLists.txt).
 fs::path package() {
@@ -47,7 +32,7 @@ std::string read_file(const fs::path& file) {
 
 TEST(DebPackage, ControlFieldsNameTheArchitectureAndRuntimeDependencies) {
   ASSERT_TRUE(fs::exists(package())) << package();
-  const CommandRun fields = run("dpkg-deb --field '" + package().string() + "'");
+  const ProgramRun fields = run_program("dpkg-deb --field '" + package().string() + "'");
   ASSERT_EQ(fields.exit_code, 0) << fields.output;
   EXPECT_NE(fields.output.find("Package: handgrid\n"), std::string::npos) << fields.output;
   EXPECT_NE(fields.output.find("Architecture: " + std::string(HANDGRID_DEB_ARCH) + "\n"),
@@ -58,7 +43,7 @@ TEST(DebPackage, ControlFieldsNameTheArchitectureAndRuntimeDependencies) {
 }
 
 TEST(DebPackage, ShipsProgramsConfigurationUnitAndData) {
-  const CommandRun contents = run("dpkg-deb --contents '" + package().string() + "'");
+  const ProgramRun contents = run_program("dpkg-deb --contents '" + package().string() + "'");
   ASSERT_EQ(contents.exit_code, 0) << contents.output;
   for (const char* path :
        {"./usr/bin/handgridd", "./usr/bin/handgrid", "./etc/handgrid/handgrid.yaml",
@@ -77,8 +62,8 @@ TEST(DebPackage, ShipsProgramsConfigurationUnitAndData) {
 TEST(DebPackage, ConfigurationIsAConffile) {
   const fs::path dir = fs::path(::testing::TempDir()) / "deb_control";
   fs::remove_all(dir);
-  const CommandRun control =
-      run("dpkg-deb --control '" + package().string() + "' '" + dir.string() + "'");
+  const ProgramRun control =
+      run_program("dpkg-deb --control '" + package().string() + "' '" + dir.string() + "'");
   ASSERT_EQ(control.exit_code, 0) << control.output;
   EXPECT_EQ(read_file(dir / "conffiles"), "/etc/handgrid/handgrid.yaml\n");
   EXPECT_TRUE(fs::exists(dir / "postinst"));
@@ -90,7 +75,8 @@ TEST(DebPackage, ProgramsAreBuiltForThePackageArchitecture) {
   const int expected_machine = std::string(HANDGRID_DEB_ARCH) == "arm64" ? 183 : 62;
   const fs::path dir = fs::path(::testing::TempDir()) / "deb_files";
   fs::remove_all(dir);
-  const CommandRun unpack = run("dpkg-deb -x '" + package().string() + "' '" + dir.string() + "'");
+  const ProgramRun unpack =
+      run_program("dpkg-deb -x '" + package().string() + "' '" + dir.string() + "'");
   ASSERT_EQ(unpack.exit_code, 0) << unpack.output;
   for (const char* program : {"usr/bin/handgridd", "usr/bin/handgrid"}) {
     const std::string bytes = read_file(dir / program);
@@ -124,10 +110,11 @@ TEST(DebPackage, InstallsIntoAThrowAwayRootAndCreatesTheServiceUser) {
   // A non-root tester (a CI user) installs as root of its own user namespace, which may write
   // the files it owns, as the real install's root may write /etc.
   const std::string as_root = ::geteuid() == 0 ? "" : "unshare --map-root-user ";
-  const CommandRun install = run(as_root + "dpkg --root='" + root.string() +
-                                 "' --force-script-chrootless --force-depends --force-not-root "
-                                 "--log=/dev/null --install '" +
-                                 package().string() + "'");
+  const ProgramRun install =
+      run_program(as_root + "dpkg --root='" + root.string() +
+                  "' --force-script-chrootless --force-depends --force-not-root "
+                  "--log=/dev/null --install '" +
+                  package().string() + "'");
   ASSERT_EQ(install.exit_code, 0) << install.output;
 
   for (const char* path :
@@ -135,7 +122,7 @@ TEST(DebPackage, InstallsIntoAThrowAwayRootAndCreatesTheServiceUser) {
         "usr/share/handgrid/recordings/sim-default/recording.yaml"}) {
     EXPECT_TRUE(fs::exists(root / path)) << path;
   }
-  const CommandRun status = run("dpkg --root='" + root.string() + "' --status handgrid");
+  const ProgramRun status = run_program("dpkg --root='" + root.string() + "' --status handgrid");
   EXPECT_NE(status.output.find("Status: install ok installed"), std::string::npos) << status.output;
 
   const std::string passwd = read_file(root / "etc/passwd");
@@ -147,15 +134,16 @@ TEST(DebPackage, InstallsIntoAThrowAwayRootAndCreatesTheServiceUser) {
 
   // The installed daemon validates its installed configuration (the /usr prefix maps to /etc
   // only when installed at /usr, so here it reads the root's copy given explicitly).
-  const CommandRun check =
-      run("'" + (root / "usr/bin/handgridd").string() + "' --check-config --config '" +
-          (root / "etc/handgrid/handgrid.yaml").string() + "'");
+  const ProgramRun check =
+      run_program("'" + (root / "usr/bin/handgridd").string() + "' --check-config --config '" +
+                  (root / "etc/handgrid/handgrid.yaml").string() + "'");
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 #endif
 
 TEST(DebPackage, LintianReportsNoErrors) {
-  const CommandRun lintian = run("lintian --no-tag-display-limit '" + package().string() + "'");
+  const ProgramRun lintian =
+      run_program("lintian --no-tag-display-limit '" + package().string() + "'");
   std::istringstream lines(lintian.output);
   std::string line, errors;
   while (std::getline(lines, line)) {

@@ -1,12 +1,10 @@
 // The systemd unit as systemd itself reads it (`systemd-analyze verify`), and the settings the
 // appliance depends on: notify + watchdog, the service user, the capability for port 502, and
 // the sandbox letting through exactly the device and socket kinds handgridd drives.
+#include "tests/support/program_run.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +13,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+using handgrid::test::ProgramRun;
+using handgrid::test::run_program;
 
 std::string unit_text() {
   std::ifstream in(fs::path(HANDGRID_SOURCE_DIR) / "systemd/handgridd.service");
@@ -41,17 +41,10 @@ TEST(SystemdUnit, SystemdAnalyzeVerifyPasses) {
   fs::create_directories(dir);
   std::ofstream(dir / "handgridd.service") << text;
 
-  FILE* pipe =
-      popen(("systemd-analyze verify --man=no '" + (dir / "handgridd.service").string() + "' 2>&1")
-                .c_str(),
-            "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
-  EXPECT_EQ(output, "");
+  const ProgramRun verify =
+      run_program("systemd-analyze verify --man=no '" + (dir / "handgridd.service").string() + "'");
+  EXPECT_EQ(verify.exit_code, 0) << verify.output;
+  EXPECT_EQ(verify.output, "");
 }
 
 TEST(SystemdUnit, NotifiesReadinessAndFeedsAWatchdog) {

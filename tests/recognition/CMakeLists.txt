@@ -14,11 +14,11 @@ handgrid_add_test(handgrid_recognition_tests
 # Its own binary: it replaces the global operator new to count allocations.
 handgrid_add_test(handgrid_recognition_allocation_tests
   SOURCES decoder_allocation_test.cpp recognition_test_models.cpp
-  LIBS handgrid_recognition handgrid_formats handgrid_sim_motion
+  LIBS handgrid_recognition handgrid_formats handgrid_sim_motion handgrid_test_counting_new
 )
 
 handgrid_add_test(handgrid_recognition_commands_tests SOURCES commands_test.cpp
-                  LIBS handgrid_formats)
+                  LIBS handgrid_formats handgrid_test_program_run)
 # The tool under test must be built before the tests run.
 add_dependencies(handgrid_recognition_commands_tests handgrid)
 

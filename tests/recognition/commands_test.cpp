@@ -5,36 +5,21 @@
 #include "formats/model_file.hpp"
 #include "formats/trajectory_dataset.hpp"
 
+#include "tests/support/program_run.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 namespace {
 
 namespace fs = std::filesystem;
+using handgrid::test::ProgramRun;
+using handgrid::test::run_program;
 const fs::path kBin = HANDGRID_BIN_DIR;
-
-struct ToolRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-ToolRun run(const std::string& command) {
-  ToolRun r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string tool() { return (kBin / "handgrid").string(); }
 
@@ -57,8 +42,8 @@ class RecognitionCommands : public ::testing::Test {
     static const fs::path dir = [] {
       const fs::path d = scratch() / "dataset";
       fs::remove_all(d);
-      const ToolRun r = run(tool() + " simulate-trajectories --out " + d.string() +
-                            " --subjects 3 --towers 1 --seed 5");
+      const ProgramRun r = run_program(tool() + " simulate-trajectories --out " + d.string() +
+                                       " --subjects 3 --towers 1 --seed 5");
       EXPECT_EQ(r.exit_code, 0) << r.output;
       return d;
     }();
@@ -67,9 +52,9 @@ class RecognitionCommands : public ::testing::Test {
   static fs::path model() {
     static const fs::path file = [] {
       const fs::path f = scratch() / "model.yaml";
-      const ToolRun r =
-          run(tool() + " train " + dataset().string() + " --out " + f.string() + " --grammar " +
-              HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml --context-min 3");
+      const ProgramRun r = run_program(tool() + " train " + dataset().string() + " --out " +
+                                       f.string() + " --grammar " + HANDGRID_SOURCE_DIR +
+                                       "/models/tower-task.grammar.yaml --context-min 3");
       EXPECT_EQ(r.exit_code, 0) << r.output;
       return f;
     }();
@@ -79,7 +64,7 @@ class RecognitionCommands : public ::testing::Test {
 
 TEST_F(RecognitionCommands, EveryCommandHasHelp) {
   for (const char* command : {"train", "evaluate", "decode"}) {
-    const ToolRun r = run(tool() + " " + command + " --help");
+    const ProgramRun r = run_program(tool() + " " + command + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.output.find("--"), std::string::npos) << command;
   }
@@ -106,9 +91,9 @@ TEST_F(RecognitionCommands, DecodeWritesOneRowPerInputRow) {
   const fs::path input = ds.files().front();
   const fs::path out = scratch() / "actions.csv";
   for (const char* mode : {"", " --online"}) {
-    const ToolRun r = run(tool() + " decode --model " + model().string() + " --zones " +
-                          (dataset() / "dataset.yaml").string() + " --input " + input.string() +
-                          " --out " + out.string() + mode);
+    const ProgramRun r = run_program(tool() + " decode --model " + model().string() + " --zones " +
+                                     (dataset() / "dataset.yaml").string() + " --input " +
+                                     input.string() + " --out " + out.string() + mode);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto rows = handgrid::formats::read_actions(out);
     EXPECT_EQ(rows.size(), ds.read(input).samples.size()) << mode;
@@ -119,9 +104,9 @@ TEST_F(RecognitionCommands, EvaluateWritesReportAndPlot) {
   const fs::path report = scratch() / "report.json";
   fs::remove(report);
   fs::remove(fs::path(report).replace_extension(".png"));
-  const ToolRun r =
-      run(tool() + " evaluate " + dataset().string() + " --folds 3 --out " + report.string() +
-          " --grammar " + HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml");
+  const ProgramRun r = run_program(tool() + " evaluate " + dataset().string() +
+                                   " --folds 3 --out " + report.string() + " --grammar " +
+                                   HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("right hand: general-movement accuracy"), std::string::npos);
   std::ifstream in(report);
@@ -135,9 +120,9 @@ TEST_F(RecognitionCommands, DecodeRefusesAMissingZone) {
   const fs::path zones = scratch() / "zones.yaml";
   std::ofstream(zones) << "zones:\n  - {name: tower, min: [0, 0, 0], max: [1, 1, 1]}\n";
   const auto ds = handgrid::formats::TrajectoryDataset::open(dataset());
-  const ToolRun r = run(tool() + " decode --model " + model().string() + " --zones " +
-                        zones.string() + " --input " + ds.files().front().string() + " --out " +
-                        (scratch() / "unused.csv").string());
+  const ProgramRun r = run_program(tool() + " decode --model " + model().string() + " --zones " +
+                                   zones.string() + " --input " + ds.files().front().string() +
+                                   " --out " + (scratch() / "unused.csv").string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("bolt_box"), std::string::npos) << r.output;
 }

@@ -6,24 +6,9 @@
 #include "simulator/motion/trajectory_dataset_writer.hpp"
 #include "simulator/workbench_layout.hpp"
 #include "tests/recognition/recognition_test_models.hpp"
+#include "tests/support/counting_new.hpp"
 
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handgrid::recognition {
 namespace {
@@ -74,7 +59,7 @@ void expect_no_allocation_after_warm_up(Arithmetic arithmetic, HmmTrainingOption
   long frames = 0;
   long before = 0;
   for (std::size_t t = 0; t < test.left_m.size(); ++t) {
-    if (t == warm_up) before = allocations.load();
+    if (t == warm_up) before = handgrid::test::allocations_so_far();
     // Every 97th frame the tracker loses the left hand, so the gap bridge works too.
     const auto left = t % 97 == 0 ? std::optional<cv::Vec3d>() : test.left_m[t];
     out.left.frames.clear();
@@ -85,7 +70,7 @@ void expect_no_allocation_after_warm_up(Arithmetic arithmetic, HmmTrainingOption
     frames += static_cast<long>(out.left.frames.size());
     steps += static_cast<long>(out.left.steps.size() + out.right.steps.size());
   }
-  const long during = allocations.load() - before;
+  const long during = handgrid::test::allocations_so_far() - before;
   ASSERT_GT(before, 0) << "the counting operator new is not in use";
   EXPECT_EQ(frames, static_cast<long>(test.left_m.size()) - decoder.latency_frames());
   EXPECT_GT(steps, 10) << "the sequence should have run through many actions";

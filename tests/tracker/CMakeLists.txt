@@ -13,7 +13,7 @@ handgrid_add_test(handgrid_skin_model_file_tests
 # Runs the tool on the short recording the tracking tests render.
 handgrid_add_test(handgrid_calibrate_skin_command_tests
   SOURCES calibrate_skin_command_test.cpp
-  LIBS handgrid_formats
+  LIBS handgrid_formats handgrid_test_program_run
   PROPERTIES FIXTURES_REQUIRED tracking_recording)
 target_compile_definitions(handgrid_calibrate_skin_command_tests PRIVATE
   HANDGRID_TRACKING_RECORDING="${CMAKE_BINARY_DIR}/tests/tracking/tracking-recording")

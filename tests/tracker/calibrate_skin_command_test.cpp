@@ -2,11 +2,10 @@
 // the tracker's file reader accepts; bad inputs fail with the file or option named.
 #include "formats/skin_model_file.hpp"
 
+#include "tests/support/program_run.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,21 +16,10 @@ const std::filesystem::path kBin = HANDGRID_BIN_DIR;
 // Rendered by the Tracking.SimulateShortRecording fixture (tests/tracking/CMakeLists.txt).
 const std::filesystem::path kRecording = HANDGRID_TRACKING_RECORDING;
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using handgrid::test::ProgramRun;
 
 ProgramRun calibrate_skin(const std::string& arguments) {
-  ProgramRun result;
-  const std::string command = (kBin / "handgrid").string() + " calibrate-skin " + arguments;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return handgrid::test::run_program((kBin / "handgrid").string() + " calibrate-skin " + arguments);
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
@@ -75,13 +63,9 @@ TEST(CalibrateSkinCommand, TrackerLoadsTheConfiguredModel) {
   std::ofstream(dir / "good.yaml") << "tracker:\n  skin_model: skin.yaml\n";
   EXPECT_EQ(std::system((skin_mask + (dir / "good.yaml").string()).c_str()), 0);
   std::ofstream(dir / "bad.yaml") << "tracker:\n  skin_model: absent.yaml\n";
-  FILE* pipe = popen((skin_mask + (dir / "bad.yaml").string() + " 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  EXPECT_NE(pclose(pipe), 0);
-  EXPECT_TRUE(contains(output, (dir / "absent.yaml").string())) << output;
+  const ProgramRun bad = handgrid::test::run_program(skin_mask + (dir / "bad.yaml").string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_TRUE(contains(bad.output, (dir / "absent.yaml").string())) << bad.output;
 }
 
 TEST(CalibrateSkinCommand, MissingRecordingIsNamed) {
