@@ -7,6 +7,7 @@
 #include "algorithms/calibration/intrinsic_session.hpp"
 #include "simulator/render/calibration_views.hpp"
 #include "simulator/render/camera_rig.hpp"
+#include "tests/calibration/desk_pose_checks.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
@@ -170,12 +171,6 @@ TEST(CalibrationCharuco, PartOfTheBoardIsDetectedWithTheRightIds) {
   EXPECT_EQ(session.offer(image, "partial").rejection, ViewRejection::none);
 }
 
-double rotation_difference_rad(const cv::Matx33d& a, const cv::Matx33d& b) {
-  cv::Vec3d rvec;
-  cv::Rodrigues(a * b.t(), rvec);
-  return cv::norm(rvec);
-}
-
 TEST(CalibrationCharuco, DeskBoardGivesBothCameraPoses) {
   const RigCalibration rig = sim::make_rig({});
   const sim::WorkbenchLayout layout;
@@ -195,21 +190,12 @@ TEST(CalibrationCharuco, DeskBoardGivesBothCameraPoses) {
     const std::optional<BoardView> view = canonical_view(gray, detection.view(), board);
     ASSERT_TRUE(view) << "cam" << camera;
     const CameraPose pose = solve_camera_pose(rig.cameras[camera], *view, board, placement);
-    EXPECT_LT(pose.rms_px, 1.0) << "cam" << camera;
-    EXPECT_LT(cv::norm(pose.centre_m - camera_centre_m(rig.cameras[camera])), 0.005)
-        << "cam" << camera;
-    EXPECT_LT(rotation_difference_rad(pose.R, rig.cameras[camera].R), 0.3 * CV_PI / 180.0)
-        << "cam" << camera;
+    test::expect_pose_near_truth(pose, rig.cameras[camera], camera);
     poses.push_back(pose);
     views.push_back(*view);
   }
-  std::vector<CameraCalibration> solved = rig.cameras;
-  for (int camera = 0; camera < 2; ++camera) {
-    solved[camera].R = poses[camera].R;
-    solved[camera].t = poses[camera].t;
-  }
   const BoardAgreement agreement =
-      board_agreement(solved, views, board_corners_world_m(board, placement));
+      test::agreement_of_solved(rig.cameras, poses, views, board, placement);
   // The side camera decodes only some of the squashed markers: the cameras share a few corners.
   EXPECT_GE(agreement.corners, 4);
   EXPECT_LT(agreement.mean_error_m, 0.003);

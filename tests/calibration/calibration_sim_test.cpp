@@ -7,6 +7,7 @@
 #include "algorithms/calibration/intrinsic_session.hpp"
 #include "simulator/render/calibration_views.hpp"
 #include "simulator/render/camera_rig.hpp"
+#include "tests/calibration/desk_pose_checks.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
@@ -61,12 +62,6 @@ void expect_intrinsics_recovered(int camera_index) {
 
 TEST(CalibrationSimulated, FrontCameraIntrinsicsRecovered) { expect_intrinsics_recovered(0); }
 
-double rotation_difference_rad(const cv::Matx33d& a, const cv::Matx33d& b) {
-  cv::Vec3d rvec;
-  cv::Rodrigues(a * b.t(), rvec);
-  return cv::norm(rvec);
-}
-
 TEST(CalibrationSimulated, DeskBoardGivesBothCameraPoses) {
   const RigCalibration rig = sim::make_rig({});
   const sim::WorkbenchLayout layout;
@@ -92,21 +87,12 @@ TEST(CalibrationSimulated, DeskBoardGivesBothCameraPoses) {
 
     const CameraPose pose =
         solve_camera_pose(rig.cameras[camera], BoardView{*ordered, {}}, board, placement);
-    EXPECT_LT(pose.rms_px, 1.0) << "cam" << camera;
-    EXPECT_LT(cv::norm(pose.centre_m - camera_centre_m(rig.cameras[camera])), 0.005)
-        << "cam" << camera;
-    EXPECT_LT(rotation_difference_rad(pose.R, rig.cameras[camera].R), 0.3 * CV_PI / 180.0)
-        << "cam" << camera;
+    test::expect_pose_near_truth(pose, rig.cameras[camera], camera);
     poses.push_back(pose);
     views.push_back({*ordered, {}});
   }
-  std::vector<CameraCalibration> solved = rig.cameras;
-  for (int camera = 0; camera < 2; ++camera) {
-    solved[camera].R = poses[camera].R;
-    solved[camera].t = poses[camera].t;
-  }
   const BoardAgreement agreement =
-      board_agreement(solved, views, board_corners_world_m(board, placement));
+      test::agreement_of_solved(rig.cameras, poses, views, board, placement);
   EXPECT_EQ(agreement.corners, board.corner_count());
   EXPECT_LT(agreement.mean_error_m, 0.003);
   EXPECT_TRUE(judge_extrinsics(poses, agreement).good);

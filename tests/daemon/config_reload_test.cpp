@@ -1,6 +1,7 @@
 // Board files under the configuration, which keys change live, and the running configuration:
 // SIGHUP reloads that are rejected or accepted, `config set` edits and `config save`.
 #include "daemon/config/live_config.hpp"
+#include "tests/daemon/config_problems.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,14 +10,7 @@
 namespace handgrid::daemon {
 namespace {
 
-std::string problems_of(const std::string& yaml) {
-  try {
-    parse_config(yaml, "site/handgrid.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::problems_of;
 
 TEST(BoardFile, ItsValuesAreTheDefaultsAndTheFileOverridesThem) {
   const DaemonConfig config = parse_config(

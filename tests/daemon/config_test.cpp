@@ -1,5 +1,6 @@
 // Configuration validation: every problem reported at once with file, line, column and key.
 #include "daemon/config/daemon_config.hpp"
+#include "tests/daemon/config_problems.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,14 +10,7 @@
 namespace handgrid::daemon {
 namespace {
 
-std::string problems_of(const std::string& yaml) {
-  try {
-    parse_config(yaml, "site/handgrid.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::problems_of;
 
 TEST(DaemonConfig, EmptyFileGivesTheDefaults) {
   const DaemonConfig config = parse_config("", "empty.yaml");

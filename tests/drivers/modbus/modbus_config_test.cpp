@@ -1,20 +1,14 @@
 // The outputs.modbus configuration keys: values reach the server options, mistakes are named.
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/daemon_setup.hpp"
+#include "tests/daemon/config_problems.hpp"
 
 #include <gtest/gtest.h>
 
 namespace handgrid::daemon {
 namespace {
 
-std::string problems_of(const std::string& yaml) {
-  try {
-    parse_config(yaml, "site/handgrid.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::problems_of;
 
 TEST(ModbusConfig, ReadsEveryKey) {
   const DaemonConfig c = parse_config(
