@@ -5,6 +5,7 @@
 add_library(handgrid_calibration STATIC
   aiming.cpp
   board.cpp
+  board_movement.cpp
   board_text.cpp
   charuco_detection.cpp
   corner_detection.cpp

@@ -3,7 +3,7 @@
 // every camera sees, writes annotated snapshots, and with the board laid back at its calibration
 // place tells whether a camera has moved.
 #include "algorithms/calibration/aiming.hpp"
-#include "algorithms/calibration/corner_detection.hpp"
+#include "algorithms/calibration/board_movement.hpp"
 #include "base/command_line.hpp"
 #include "cli/commands/calibrate_inputs.hpp"
 #include "cli/subcommand.hpp"
@@ -128,27 +128,19 @@ int run_calibrate_check(const Arguments& args) {
   std::vector<cv::Mat> images = frame_pair_from(cli, &names);
   if (cli.has("origin-m")) {
     const calibration::BoardSpec board = board_from(cli);
-    const std::vector<cv::Vec3d> world =
-        calibration::board_corners_world_m(board, placement_from(cli));
+    const calibration::DeskBoardPlacement placement = placement_from(cli);
     for (std::size_t camera = 0; camera < 2; ++camera) {
       cv::Mat gray;
       cv::cvtColor(images[camera], gray, cv::COLOR_BGR2GRAY);
-      const calibration::BoardDetection detection = calibration::detect_board(gray, board);
-      const auto ordered = detection.found && detection.corners.size() >= 4
-                               ? calibration::canonical_view(gray, detection.view(), board)
-                               : std::nullopt;
-      if (!ordered) {
+      const std::optional<calibration::MovementCheck> checked =
+          calibration::check_board_movement(rig.cameras[camera], gray, board, placement);
+      if (!checked) {
         std::cout << "warning: cam" << camera << " does not see the whole board in "
                   << names[camera] << " (lay it back at its calibration place)\n";
         warned = true;
         continue;
       }
-      std::vector<cv::Vec3d> seen_world;
-      for (std::size_t i = 0; i < ordered->corners.size(); ++i) {
-        seen_world.push_back(world[static_cast<std::size_t>(ordered->id_of(i))]);
-      }
-      const calibration::MovementCheck moved =
-          calibration::check_movement(rig.cameras[camera], seen_world, ordered->corners);
+      const calibration::MovementCheck& moved = *checked;
       std::snprintf(line, sizeof line,
                     "cam%zu: board reprojects within %.2f px (worst %.2f px)%s\n", camera,
                     moved.rms_px, moved.max_px,

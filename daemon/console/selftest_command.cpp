@@ -3,8 +3,8 @@
 #include "daemon/console/selftest_command.hpp"
 
 #include "algorithms/calibration/aiming.hpp"
+#include "algorithms/calibration/board_movement.hpp"
 #include "algorithms/calibration/board_text.hpp"
-#include "algorithms/calibration/corner_detection.hpp"
 #include "algorithms/calibration/extrinsics.hpp"
 #include "daemon/console/calibrate_capture.hpp"
 #include "formats/calibration_file.hpp"
@@ -113,9 +113,6 @@ ConsoleReply run_selftest(const DaemonConfig& config, const SelftestCommandSetup
     board = calibration::board_from_text(request->board, error);
     if (!error.empty()) return text("selftest: " + error + "\n");
   }
-  const std::vector<cv::Vec3d> world =
-      board ? calibration::board_corners_world_m(*board, request->placement)
-            : std::vector<cv::Vec3d>{};
   for (std::size_t camera = 0; camera < 2 && setup.frames; ++camera) {
     const std::string name = "cam" + std::to_string(camera);
     const std::unique_ptr<drivers::Camera> tapped = setup.frames->watch(camera);
@@ -136,21 +133,14 @@ ConsoleReply run_selftest(const DaemonConfig& config, const SelftestCommandSetup
       continue;
     }
     if (!board) continue;
-    const calibration::BoardDetection detection = calibration::detect_board(gray, *board);
-    const auto view = detection.found && detection.corners.size() >= 4
-                          ? calibration::canonical_view(gray, detection.view(), *board)
-                          : std::nullopt;
-    if (!view) {
+    const std::optional<calibration::MovementCheck> checked =
+        calibration::check_board_movement(rig.cameras[camera], gray, *board, request->placement);
+    if (!checked) {
       out += "warning: " + name + " does not see the board (lay it back at its place)\n";
       warned = true;
       continue;
     }
-    std::vector<cv::Vec3d> seen_world;
-    for (std::size_t i = 0; i < view->corners.size(); ++i) {
-      seen_world.push_back(world[static_cast<std::size_t>(view->id_of(i))]);
-    }
-    const calibration::MovementCheck moved =
-        calibration::check_movement(rig.cameras[camera], seen_world, view->corners);
+    const calibration::MovementCheck& moved = *checked;
     char line[200];
     std::snprintf(line, sizeof line, "%s: board reprojects within %.2f px (worst %.2f px)%s\n",
                   name.c_str(), moved.rms_px, moved.max_px,

@@ -2,6 +2,7 @@
 # rendered boards with known truth, and synthetic corner sets for the verdicts.
 handgrid_add_test(handgrid_calibration_tests
   SOURCES
+    board_movement_test.cpp
     calibration_aiming_test.cpp
     calibration_charuco_test.cpp
     calibration_photos_test.cpp
