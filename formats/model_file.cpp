@@ -40,6 +40,7 @@ void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
   out << YAML::Key << "right_zones" << YAML::Value << YAML::Flow << f.right_zones;
   out << YAML::Key << "zone_dwell" << YAML::Value << f.zone_dwell;
   out << YAML::Key << "zone_dwell_cap_s" << YAML::Value << f.zone_dwell_cap_s;
+  out << YAML::Key << "other_hand" << YAML::Value << f.other_hand;
   out << YAML::Key << "dimensions" << YAML::Value << YAML::Flow << f.dimension_names();
   out << YAML::EndMap;
   out << YAML::Key << "normalisation" << YAML::Value << YAML::BeginMap;
@@ -149,6 +150,14 @@ void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
   }
   if (features.has("zone_dwell_cap_s")) {
     m.features.zone_dwell_cap_s = number(features, "zone_dwell_cap_s", "seconds");
+  }
+  // Optional: models written before it existed let both hands see the whole vector.
+  m.features.other_hand = true;
+  if (features.has("other_hand")) {
+    const YAML::Node flag = features.required("other_hand", "true or false");
+    const std::string text = yaml_scalar(flag, "other_hand", root.file(), "true or false");
+    if (text != "true" && text != "false") features.fail(flag, "other_hand is not true or false");
+    m.features.other_hand = text == "true";
   }
   const int d = m.features.dimension();
   const YamlMap norm(root.required("normalisation", "{mean, scale}"), root.file(), "normalisation",
@@ -313,7 +322,7 @@ recognition::RecognitionModel read_model(const std::filesystem::path& file) {
     const std::string name(recognition::hand_side_name(side));
     const YamlMap hand(hands.required(name, kHandExpected), file, name + " hand", kHandExpected);
     model.hmm(side) = parse_hand(hand, recognition::hand_grammar(model.grammar, side), name,
-                                 model.features.dimension());
+                                 model.features.observed_dimension(side));
   }
   return model;
 }

@@ -59,6 +59,16 @@ struct FeatureDefinition {
   }
   // The left hand's block, then the right hand's.
   int dimension() const { return hand_dimension(HandSide::left) + hand_dimension(HandSide::right); }
+  // Whether each hand's HMMs also see the other hand's block (the paper's "hand sensors" set).
+  // Measured: the other hand's features cost accuracy (docs/recognition.md), so off by default.
+  bool other_hand = false;
+  // The rows of the whole vector a hand's HMMs observe: [observed_offset, + observed_dimension).
+  int observed_offset(HandSide hand) const {
+    return other_hand || hand == HandSide::left ? 0 : hand_dimension(HandSide::left);
+  }
+  int observed_dimension(HandSide hand) const {
+    return other_hand ? dimension() : hand_dimension(hand);
+  }
   // Frames between a position entering the extractor and its feature leaving it.
   int lookahead_frames() const { return max_bridged_gap + 3 * (smoothing_half_width + 1); }
   // Names of the dimensions, for the model file: left_velocity_x ... right_in_tower.

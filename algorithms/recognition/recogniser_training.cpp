@@ -138,12 +138,22 @@ RecognitionModel train_recognition_model(const Grammar& grammar, const FeatureDe
   for (Eigen::MatrixXd& x : raw) x = model.normalisation.apply(x);
   const int total = static_cast<int>(grammar.left.actions.size() + grammar.right.actions.size());
   const int left_count = static_cast<int>(grammar.left.actions.size());
-  model.left = train_composite_hmm(grammar.left, raw, left_labels, options, [&](int done, int) {
-    if (progress) progress(done, total);
-  });
-  model.right = train_composite_hmm(grammar.right, raw, right_labels, options, [&](int done, int) {
-    if (progress) progress(left_count + done, total);
-  });
+  const auto observed = [&](HandSide hand) {
+    std::vector<Eigen::MatrixXd> rows;
+    for (const Eigen::MatrixXd& x : raw) {
+      rows.push_back(
+          x.middleRows(features.observed_offset(hand), features.observed_dimension(hand)));
+    }
+    return rows;
+  };
+  model.left = train_composite_hmm(grammar.left, observed(HandSide::left), left_labels, options,
+                                   [&](int done, int) {
+                                     if (progress) progress(done, total);
+                                   });
+  model.right = train_composite_hmm(grammar.right, observed(HandSide::right), right_labels, options,
+                                    [&](int done, int) {
+                                      if (progress) progress(left_count + done, total);
+                                    });
   return model;
 }
 

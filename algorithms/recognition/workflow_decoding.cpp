@@ -60,7 +60,12 @@ WorkflowLabels decode_sequence(const RecognitionModel& model,
                                Arithmetic arithmetic) {
   const Eigen::MatrixXd x = model.normalisation.apply(
       workflow_features(model.features, workspace_zones, left_m, right_m));
-  return {decode_offline(model.left, x, arithmetic), decode_offline(model.right, x, arithmetic)};
+  const auto observed = [&](HandSide hand) -> Eigen::MatrixXd {
+    return x.middleRows(model.features.observed_offset(hand),
+                        model.features.observed_dimension(hand));
+  };
+  return {decode_offline(model.left, observed(HandSide::left), arithmetic),
+          decode_offline(model.right, observed(HandSide::right), arithmetic)};
 }
 
 class OnlineWorkflowDecoder::HandEngine {
@@ -129,8 +134,12 @@ void OnlineWorkflowDecoder::decode(const std::vector<FeatureVector>& features,
   const FeatureNormalisation& n = model_.normalisation;
   for (const FeatureVector& f : features) {
     normalised_ = ((f - n.mean).array() / n.scale.array()).matrix();
-    engines_[0]->push(normalised_, out.left);
-    engines_[1]->push(normalised_, out.right);
+    for (const HandSide side : kBothHands) {
+      const int hand = side == HandSide::left ? 0 : 1;
+      engines_[hand]->push(normalised_.segment(model_.features.observed_offset(side),
+                                               model_.features.observed_dimension(side)),
+                           side == HandSide::left ? out.left : out.right);
+    }
   }
 }
 

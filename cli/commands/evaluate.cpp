@@ -121,6 +121,7 @@ int run_evaluate(const Arguments& args) {
               "0")
       .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
       .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
+      .flag("other-hand", "each hand's HMMs also see the other hand's features (as the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string())
       .option("latency", "S", "online decoder latency bound, seconds", "0.3");
@@ -149,6 +150,7 @@ int run_evaluate(const Arguments& args) {
   features.fps = dataset.info().fps;
   features.smoothing_half_width = static_cast<int>(cli.get_int("smoothing", 0, 30));
   features.zone_dwell = cli.get_flag("zone-dwell");
+  features.other_hand = cli.get_flag("other-hand");
 
   // The decoder keeps the bound unless the features alone look further ahead.
   const double online_latency_s =

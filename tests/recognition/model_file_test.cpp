@@ -99,6 +99,62 @@ TEST(ModelFile, WrittenModelReadsBackUnchanged) {
   EXPECT_DOUBLE_EQ(out.left.action_transition(1, 0), 1.0);
 }
 
+// Each hand seeing only its own block: 9 kinematic dimensions and two zones, 11 per state.
+std::string own_hand_model_text(const std::string& state_dims) {
+  std::string text = small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}");
+  const std::string zones = "right_zones: [cube_vendor, tower]}";
+  text.replace(text.find(zones), zones.size(),
+               "right_zones: [cube_vendor, tower], other_hand: false}");
+  const std::string wide =
+      "mean: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
+  const std::string narrow = "mean: " + state_dims;
+  // The normalisation keeps the whole vector; only the states after hands: shrink.
+  const auto hands = text.find("hands:");
+  for (auto at = text.find(wide, hands); at != std::string::npos; at = text.find(wide, at)) {
+    text.replace(at, wide.size(), narrow);
+  }
+  const std::string wide_ones =
+      "variance: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";
+  for (auto at = text.find(wide_ones, hands); at != std::string::npos;
+       at = text.find(wide_ones, at)) {
+    text.replace(at, wide_ones.size(), "variance: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]");
+  }
+  return text;
+}
+
+TEST(ModelFile, OlderModelsWithoutOtherHandSeeTheWholeVector) {
+  const RecognitionModel m = formats::read_model(write_text(
+      "legacy.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  EXPECT_TRUE(m.features.other_hand);
+  EXPECT_EQ(m.features.observed_dimension(HandSide::right), 22);
+  EXPECT_EQ(m.features.observed_offset(HandSide::right), 0);
+}
+
+TEST(ModelFile, OwnHandModelHasStatesOfItsHandsBlockAndReadsBack) {
+  const RecognitionModel in = formats::read_model(
+      write_text("own.model.yaml", own_hand_model_text("[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]")));
+  EXPECT_FALSE(in.features.other_hand);
+  EXPECT_EQ(in.left.dimension(), 11);
+  EXPECT_EQ(in.right.dimension(), 11);
+  // The right block starts after the left one: 9 kinematic + 2 zone dimensions.
+  EXPECT_EQ(in.features.observed_offset(HandSide::right), 11);
+  const auto path = std::filesystem::path(::testing::TempDir()) / "own-round-trip.model.yaml";
+  formats::write_model(path, in);
+  const RecognitionModel out = formats::read_model(path);
+  EXPECT_FALSE(out.features.other_hand);
+  EXPECT_EQ(out.right.dimension(), 11);
+}
+
+TEST(ModelFile, OwnHandModelRejectsAStateOfTheWholeVector) {
+  const std::string text = own_hand_model_text("[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]");
+  std::string wrong = text;
+  const std::string first = "mean: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
+  wrong.replace(wrong.find(first), first.size(),
+                "mean: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]");
+  EXPECT_THROW(formats::read_model(write_text("own-wrong.model.yaml", wrong)),
+               formats::FormatError);
+}
+
 // The left hand's assemble with a variant entered only after idle (composite_hmm.hpp).
 std::string model_with_variant_text(const std::string& left_transitions) {
   const std::string dims = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
