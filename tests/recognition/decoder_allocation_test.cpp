@@ -48,15 +48,17 @@ LabelledSequence to_labelled(const formats::TrajectorySequence& s) {
   return out;
 }
 
-void expect_no_allocation_after_warm_up(Arithmetic arithmetic, HmmTrainingOptions training) {
+void expect_no_allocation_after_warm_up(
+    Arithmetic arithmetic, HmmTrainingOptions training,
+    const FeatureDefinition& features = default_feature_definition()) {
   std::vector<LabelledSequence> train;
   for (int subject = 1; subject <= 3; ++subject) {
     for (const auto& s : sim::subject_trajectories(subject, 2, kSeed)) {
       train.push_back(to_labelled(s));
     }
   }
-  const RecognitionModel model = train_recognition_model(
-      test_models::tower_grammar(), default_feature_definition(), layout_zones(), train, training);
+  const RecognitionModel model = train_recognition_model(test_models::tower_grammar(), features,
+                                                         layout_zones(), train, training);
   const LabelledSequence test = to_labelled(sim::subject_trajectories(4, 1, kSeed).front());
   ASSERT_GT(test.left_m.size(), 2000u);
 
@@ -102,6 +104,13 @@ TEST(DecoderAllocation, FixedPointOnlineDecoderWithDurationFloorAllocatesNothing
   HmmTrainingOptions training;
   training.duration_floor = 0.8;
   expect_no_allocation_after_warm_up(Arithmetic::fixed_point, training);
+}
+
+TEST(DecoderAllocation, FixedPointOnlineDecoderWithZoneDwellAllocatesNothingPerFrame) {
+  FeatureDefinition features = default_feature_definition();
+  features.zone_dwell = true;
+  features.zone_dwell_cap_s = 10.0;
+  expect_no_allocation_after_warm_up(Arithmetic::fixed_point, {}, features);
 }
 
 TEST(DecoderAllocation, FloatOnlineDecoderAllocatesNothingPerFrame) {

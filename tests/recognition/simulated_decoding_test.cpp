@@ -60,6 +60,16 @@ class SimulatedDecoding : public ::testing::Test {
     floor_model_ = new RecognitionModel(train_recognition_model(test_models::tower_grammar(),
                                                                 default_feature_definition(),
                                                                 layout_zones(), train, with_floor));
+    // The train command's defaults: own hand's block plus the zone dwell features.
+    FeatureDefinition with_dwell = default_feature_definition();
+    with_dwell.zone_dwell = true;
+    with_dwell.zone_dwell_cap_s = 10.0;
+    dwell_model_ = new RecognitionModel(train_recognition_model(
+        test_models::tower_grammar(), with_dwell, layout_zones(), train, {}));
+    FeatureDefinition both_hands = default_feature_definition();
+    both_hands.other_hand = true;
+    both_hands_model_ = new RecognitionModel(train_recognition_model(
+        test_models::tower_grammar(), both_hands, layout_zones(), train, {}));
     test_ = new std::vector<LabelledSequence>();
     for (const auto& s : sim::subject_trajectories(4, 2, kSeed)) test_->push_back(to_labelled(s));
   }
@@ -67,6 +77,8 @@ class SimulatedDecoding : public ::testing::Test {
     delete model_;
     delete variant_model_;
     delete floor_model_;
+    delete dwell_model_;
+    delete both_hands_model_;
     delete test_;
   }
 
@@ -103,12 +115,16 @@ class SimulatedDecoding : public ::testing::Test {
   static RecognitionModel* model_;
   static RecognitionModel* variant_model_;
   static RecognitionModel* floor_model_;
+  static RecognitionModel* dwell_model_;
+  static RecognitionModel* both_hands_model_;
   static std::vector<LabelledSequence>* test_;
 };
 
 RecognitionModel* SimulatedDecoding::model_ = nullptr;
 RecognitionModel* SimulatedDecoding::variant_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::floor_model_ = nullptr;
+RecognitionModel* SimulatedDecoding::dwell_model_ = nullptr;
+RecognitionModel* SimulatedDecoding::both_hands_model_ = nullptr;
 std::vector<LabelledSequence>* SimulatedDecoding::test_ = nullptr;
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnline) {
@@ -123,6 +139,17 @@ TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithActionVariant
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithDurationFloor) {
   ASSERT_GT(floor_model_->right.state_count(), model_->right.state_count());
   EXPECT_GE(online_agreement(floor_model_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithZoneDwell) {
+  ASSERT_EQ(dwell_model_->right.dimension(), 9 + 3 + 3);
+  EXPECT_GE(online_agreement(dwell_model_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineSeeingTheOtherHand) {
+  ASSERT_EQ(both_hands_model_->left.dimension(), (9 + 2) + (9 + 3));
+  ASSERT_EQ(model_->left.dimension(), 9 + 2);
+  EXPECT_GE(online_agreement(both_hands_model_), 0.999);
 }
 
 TEST_F(SimulatedDecoding, FixedPointOfflineAgreesWithFloatOffline) {
