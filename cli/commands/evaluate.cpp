@@ -120,8 +120,9 @@ int run_evaluate(const Arguments& args) {
               "segment (0: off)",
               "0")
       .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
-      .flag("zone-dwell", "add per zone the seconds since the palm entered it (beyond the paper)")
-      .option("zone-dwell-cap", "S", "most seconds the zone-dwell features count", "3")
+      .flag("no-zone-dwell",
+            "leave out the per-zone seconds since the palm entered it (the paper's features)")
+      .option("zone-dwell-cap", "S", "most seconds the zone-dwell features count", "10")
       .flag("other-hand", "each hand's HMMs also see the other hand's features (as the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string())
@@ -150,7 +151,7 @@ int run_evaluate(const Arguments& args) {
   recognition::FeatureDefinition features = recognition::default_feature_definition();
   features.fps = dataset.info().fps;
   features.smoothing_half_width = static_cast<int>(cli.get_int("smoothing", 0, 30));
-  features.zone_dwell = cli.get_flag("zone-dwell");
+  features.zone_dwell = !cli.get_flag("no-zone-dwell");
   features.zone_dwell_cap_s = cli.get_double("zone-dwell-cap", 0.1, 60.0);
   features.other_hand = cli.get_flag("other-hand");
 
