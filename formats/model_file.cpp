@@ -301,7 +301,8 @@ void write_model(const std::filesystem::path& file, const recognition::Recogniti
        "# and its standardisation (x - mean) / scale, then per hand the composite HMM's initial\n"
        "# and action transition probabilities and each action's left-to-right HMM: per state the\n"
        "# probabilities to stay, move to the next state and skip one (past the last state\n"
-       "# leaves the action), and the diagonal Gaussian over the normalised features.\n"
+       "# leaves the action), and the diagonal Gaussian over the normalised features the hand\n"
+       "# observes: its own block of the vector, or with other_hand the whole vector.\n"
     << text << "\n";
   if (!f) throw FormatError(file, 0, "cannot write the model file");
 }
