@@ -40,6 +40,7 @@ void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
   out << YAML::Key << "right_zones" << YAML::Value << YAML::Flow << f.right_zones;
   out << YAML::Key << "zone_dwell" << YAML::Value << f.zone_dwell;
   out << YAML::Key << "zone_dwell_cap_s" << YAML::Value << f.zone_dwell_cap_s;
+  out << YAML::Key << "other_hand" << YAML::Value << f.other_hand;
   out << YAML::Key << "dimensions" << YAML::Value << YAML::Flow << f.dimension_names();
   out << YAML::EndMap;
   out << YAML::Key << "normalisation" << YAML::Value << YAML::BeginMap;
@@ -149,6 +150,14 @@ void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
   }
   if (features.has("zone_dwell_cap_s")) {
     m.features.zone_dwell_cap_s = number(features, "zone_dwell_cap_s", "seconds");
+  }
+  // Optional: models written before it existed let both hands see the whole vector.
+  m.features.other_hand = true;
+  if (features.has("other_hand")) {
+    const YAML::Node flag = features.required("other_hand", "true or false");
+    const std::string text = yaml_scalar(flag, "other_hand", root.file(), "true or false");
+    if (text != "true" && text != "false") features.fail(flag, "other_hand is not true or false");
+    m.features.other_hand = text == "true";
   }
   const int d = m.features.dimension();
   const YamlMap norm(root.required("normalisation", "{mean, scale}"), root.file(), "normalisation",
@@ -292,7 +301,8 @@ void write_model(const std::filesystem::path& file, const recognition::Recogniti
        "# and its standardisation (x - mean) / scale, then per hand the composite HMM's initial\n"
        "# and action transition probabilities and each action's left-to-right HMM: per state the\n"
        "# probabilities to stay, move to the next state and skip one (past the last state\n"
-       "# leaves the action), and the diagonal Gaussian over the normalised features.\n"
+       "# leaves the action), and the diagonal Gaussian over the normalised features the hand\n"
+       "# observes: its own block of the vector, or with other_hand the whole vector.\n"
     << text << "\n";
   if (!f) throw FormatError(file, 0, "cannot write the model file");
 }
@@ -313,7 +323,7 @@ recognition::RecognitionModel read_model(const std::filesystem::path& file) {
     const std::string name(recognition::hand_side_name(side));
     const YamlMap hand(hands.required(name, kHandExpected), file, name + " hand", kHandExpected);
     model.hmm(side) = parse_hand(hand, recognition::hand_grammar(model.grammar, side), name,
-                                 model.features.dimension());
+                                 model.features.observed_dimension(side));
   }
   return model;
 }
