@@ -84,7 +84,7 @@ tracker:
   left_shoulder_m: [0.66, -0.25, 0.35]
   right_shoulder_m: [1.04, -0.25, 0.35]
   # Added to every reported hand position: from where the hand cube fits the skin to the palm.
-  palm_offset_m: [0.003, 0.012, 0.008]
+  palm_offset_m: [0.003, 0.007, 0.008]
 
 recognition:
   # Recognise both hands' assembly steps from the tracked positions.

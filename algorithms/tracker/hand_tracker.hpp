@@ -42,7 +42,7 @@ struct TrackerConfig {
   // Added to every reported position: from where the cube fits the skin to the palm centre. The
   // visible skin of a hand extends back along the wrist towards the worker, so the fit sits
   // nearer the worker and lower than the palm; measured on training recordings (docs/accuracy.md).
-  cv::Vec3d palm_offset_m{0.003, 0.012, 0.008};
+  cv::Vec3d palm_offset_m{0.003, 0.007, 0.008};
   // Two refined hands closer than this have both settled on one of them (hands are not closer
   // than a palm's width apart).
   double collapsed_hands_m = 0.03;

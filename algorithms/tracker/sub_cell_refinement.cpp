@@ -99,20 +99,30 @@ RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
       distal_m = std::max(distal_m, from_shoulder_m(p));
     }
   }
-  cv::Vec3d centre_m = start_m;
+  auto in_distal_window = [&](const cv::Vec3d& p) {
+    return !shoulder_m ||
+           (from_shoulder_m(p) >= distal_m - config_.distal_window_m && !nearer_other_hand(p));
+  };
   float chosen = 0.f;
   for (std::size_t n = 0; n < search_offsets_m_.size(); ++n) {
     const float l = search_likelihood_[n];
-    if (l <= chosen) continue;
-    const cv::Vec3d p = start_m + search_offsets_m_[n];
-    if (shoulder_m &&
-        (from_shoulder_m(p) < distal_m - config_.distal_window_m || nearer_other_hand(p))) {
-      continue;
-    }
-    chosen = l;
-    centre_m = p;
+    if (l > chosen && in_distal_window(start_m + search_offsets_m_[n])) chosen = l;
   }
   if (chosen <= 0.f) return {start_m, 0.f};
+  // Along the hand the cube fits a plateau several lattice steps long (palm and fingers, or palm
+  // and bare wrist) whose values differ only by noise: its best point jumps 4-5 cm between frames
+  // of a still hand. The plateau's likelihood-weighted centre does not.
+  const float coarse_plateau = static_cast<float>(config_.plateau_fraction) * chosen;
+  cv::Vec3d coarse_sum{};
+  double coarse_mass = 0.0;
+  for (std::size_t n = 0; n < search_offsets_m_.size(); ++n) {
+    const float l = search_likelihood_[n];
+    const cv::Vec3d p = start_m + search_offsets_m_[n];
+    if (l < coarse_plateau || !in_distal_window(p)) continue;
+    coarse_sum += static_cast<double>(l) * p;
+    coarse_mass += l;
+  }
+  const cv::Vec3d centre_m = coarse_sum / coarse_mass;
   RefinedHand out{start_m, 0.f};
   for (std::size_t n = 0; n < fine_offsets_m_.size(); ++n) {
     const cv::Vec3d p = centre_m + fine_offsets_m_[n];

@@ -12,15 +12,15 @@
 
 namespace handgrid::tracker {
 
-// Two passes: a coarse lattice finds where the cube fits best, a fine one around that point
+// Two passes: a coarse lattice finds the plateau where the cube fits, a fine one around its centre
 // gives the estimate.
 struct SubCellRefinementConfig {
   double search_radius_m = 0.06;  // half-width of the coarse lattice cube around the start point
   double search_step_m = 0.02;
   double fine_radius_m = 0.015;
   double fine_step_m = 0.005;
-  // The estimate is the likelihood-weighted mean of the fine lattice points within this fraction
-  // of the best one: the plateau where the cube model fits the hand.
+  // Each pass takes the likelihood-weighted mean of its lattice points within this fraction of
+  // its best one: the plateau where the cube model fits the hand.
   double plateau_fraction = 0.9;
   // With the shoulder known, the most distal coarse point (farthest from the shoulder) within
   // distal_fraction of the best fit marks the end of the arm's skin, and only points less than

@@ -368,7 +368,7 @@ const std::vector<KeySpec>& declared_keys() {
        }},
       {"tracker.palm_offset_m",
        KeyType::vec3,
-       "[0.003, 0.012, 0.008]",
+       "[0.003, 0.007, 0.008]",
        -0.1,
        0.1,
        {},

@@ -72,7 +72,7 @@ struct DaemonConfig {
   std::filesystem::path skin_model;  // empty: the built-in skin model
   cv::Vec3d left_shoulder_m{0.66, -0.25, 0.35};
   cv::Vec3d right_shoulder_m{1.04, -0.25, 0.35};
-  cv::Vec3d palm_offset_m{0.003, 0.012, 0.008};
+  cv::Vec3d palm_offset_m{0.003, 0.007, 0.008};
 
   bool recognition_enabled = true;
   std::filesystem::path recognition_model;  // empty: the model installed in share/handgrid
