@@ -13,11 +13,13 @@
 namespace handgrid::tracker {
 namespace {
 
-HandEstimate estimate_of(const HandTrack& track, const TrackerConfig& config) {
+// `outward_x`: +1 for the right hand, -1 for the left.
+HandEstimate estimate_of(const HandTrack& track, const TrackerConfig& config, double outward_x) {
   HandEstimate out;
   if (!track.confirmed()) return out;
   out.valid = true;
-  out.position_m = track.position_m() + config.palm_offset_m;
+  out.position_m = track.position_m() + config.palm_offset_m +
+                   cv::Vec3d(outward_x * config.palm_outward_offset_m, 0.0, 0.0);
   out.velocity_m_s = track.velocity_m_s();
   out.confidence = track.confidence();
   return out;
@@ -211,7 +213,7 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
   suppress_duplicate_start(observations_.right, right_, seeds.left_m);
   left_.step(t_us, measured(observations_.left), observations_.left.peak_likelihood);
   right_.step(t_us, measured(observations_.right), observations_.right.peak_likelihood);
-  return {estimate_of(left_, config_), estimate_of(right_, config_)};
+  return {estimate_of(left_, config_, -1.0), estimate_of(right_, config_, 1.0)};
 }
 
 }  // namespace handgrid::tracker

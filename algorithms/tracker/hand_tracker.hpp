@@ -43,6 +43,10 @@ struct TrackerConfig {
   // visible skin of a hand extends back along the wrist towards the worker, so the fit sits
   // nearer the worker and lower than the palm; measured on training recordings (docs/accuracy.md).
   cv::Vec3d palm_offset_m{0.003, 0.007, 0.008};
+  // Added along x away from the worker's midline (+x for the right hand, -x for the left): the
+  // thumb's skin lies on each palm's inner side and pulls the fit towards the midline by about as
+  // much on either hand (docs/accuracy.md).
+  double palm_outward_offset_m = 0.005;
   // Two refined hands closer than this have both settled on one of them (hands are not closer
   // than a palm's width apart).
   double collapsed_hands_m = 0.03;

@@ -14,6 +14,7 @@ TEST(TrackerForearm, AHandAtTheEndOfABareForearmIsNotDraggedTowardsTheElbow) {
   const RigCalibration rig = test::front_and_side_rig();
   TrackerConfig config;
   config.palm_offset_m = {0.0, 0.0, 0.0};  // the cube's centre is the truth
+  config.palm_outward_offset_m = 0.0;
   HandTracker tracker(rig, config, SkinModel::default_model());
   const cv::Vec3d hand_m{1.05, 0.20, 0.10};
   // The forearm runs from the hand towards the right shoulder; cubes every centimetre over
