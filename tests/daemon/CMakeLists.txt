@@ -2,6 +2,7 @@ handgrid_add_test(handgrid_daemon_tests
   SOURCES config_test.cpp handoff_test.cpp health_monitor_test.cpp service_notifier_test.cpp camera_reopen_test.cpp
           console_line_editor_test.cpp console_interpreter_test.cpp console_session_test.cpp
           outputs_health_test.cpp config_reload_test.cpp grid_view_test.cpp cams_command_test.cpp
+          skin_model_config_test.cpp
   LIBS handgrid_daemon)
 
 # handgridd itself on the short recording the Programs.SimulateShortRecording fixture makes
