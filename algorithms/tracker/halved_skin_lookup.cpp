@@ -69,9 +69,17 @@ HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
     : bgr_bricks_(bgr_table(colours, bgr_red_chroma_gate_).bricks),
       yuv_bricks_(yuv_table(colours).bricks),
       bgr_row_(skin_row_bgr),
-      bgr_row_variant_(skin_row_variant()) {
+      yuyv_row_(skin_row_yuyv),
+      i420_row_(skin_row_i420),
+      bgr_row_variant_(skin_row_variant()),
+      yuv_row_variant_(skin_row_variant()) {
 #if defined(__x86_64__)
-  if (ssse3::available()) {
+  if (avx2::available()) {
+    bgr_row_ = avx2::skin_row_bgr;
+    yuyv_row_ = avx2::skin_row_yuyv;
+    i420_row_ = avx2::skin_row_i420;
+    bgr_row_variant_ = yuv_row_variant_ = "avx2";
+  } else if (ssse3::available()) {
     bgr_row_ = ssse3::skin_row_bgr;
     bgr_row_variant_ = "ssse3";
   }
@@ -95,17 +103,17 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
                  out);
         break;
       case ImageFormat::yuyv:
-        skin_row_yuyv(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width,
-                      yuv, out);
+        yuyv_row_(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width, yuv,
+                  out);
         break;
       case ImageFormat::i420: {
         const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
         const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
         const std::uint8_t* u = y_plane + luma + static_cast<std::size_t>(y) * width;
         const std::uint8_t* v = u + luma / 4;
-        skin_row_i420(y_plane + static_cast<std::size_t>(2 * y) * picture.width,
-                      y_plane + static_cast<std::size_t>(2 * y + 1) * picture.width, u, v, width,
-                      yuv, out);
+        i420_row_(y_plane + static_cast<std::size_t>(2 * y) * picture.width,
+                  y_plane + static_cast<std::size_t>(2 * y + 1) * picture.width, u, v, width, yuv,
+                  out);
         break;
       }
     }

@@ -5,6 +5,7 @@
 // conversion (YUV). The mask is SkinLookup's decision on the exactly rounded 2x2 mean.
 #pragma once
 
+#include "algorithms/tracker/halved_skin_rows.hpp"
 #include "algorithms/tracker/image_format.hpp"
 #include "algorithms/tracker/skin_lookup.hpp"
 
@@ -14,8 +15,6 @@
 #include <vector>
 
 namespace handgrid::tracker {
-
-struct SkinCells;  // halved_skin_rows.hpp
 
 class HalvedSkinLookup {
  public:
@@ -29,16 +28,22 @@ class HalvedSkinLookup {
   // scale level already (an MJPEG frame shrunk while decoding): CV_8U mask of picture_size.
   void mask_yuv(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const;
 
-  // The BGR row this CPU runs: "ssse3", else skin_row_variant().
-  const char* bgr_row_variant() const { return bgr_row_variant_; }
+  // The rows this CPU runs for `format`: "avx2", "ssse3" (BGR), else skin_row_variant().
+  const char* row_variant(ImageFormat format) const {
+    return format == ImageFormat::bgr ? bgr_row_variant_ : yuv_row_variant_;
+  }
 
  private:
   // Whether every BGR skin colour passes red_chroma_gate (halved_skin_rows.hpp), so that blocks
   // failing it skip the table; declared before the tables, whose building decides it.
   bool bgr_red_chroma_gate_ = true;
   std::vector<std::uint64_t> bgr_bricks_, yuv_bricks_;
-  void (*bgr_row_)(const std::uint8_t*, const std::uint8_t*, int, const SkinCells&, std::uint8_t*);
-  const char* bgr_row_variant_;
+  using PackedRow = void (*)(const std::uint8_t*, const std::uint8_t*, int, const SkinCells&,
+                             std::uint8_t*);
+  PackedRow bgr_row_, yuyv_row_;
+  void (*i420_row_)(const std::uint8_t*, const std::uint8_t*, const std::uint8_t*,
+                    const std::uint8_t*, int, const SkinCells&, std::uint8_t*);
+  const char *bgr_row_variant_, *yuv_row_variant_;
 };
 
 }  // namespace handgrid::tracker

@@ -41,18 +41,8 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
                    const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kStep_px <= width; x += kStep_px) {
-    // One 32-bit lane per output pixel: Y0 U Y1 V; its colour is Y | U << 8 | V << 16.
     __m128i colour[2];
-    for (int k = 0; k < 2; ++k) {
-      const __m128i t_k = _mm_loadu_si128(reinterpret_cast<const __m128i*>(top + 4 * x + 16 * k));
-      const __m128i b_k =
-          _mm_loadu_si128(reinterpret_cast<const __m128i*>(bottom + 4 * x + 16 * k));
-      const __m128i a = _mm_avg_epu8(t_k, b_k), odd = _mm_xor_si128(t_k, b_k);
-      const __m128i y = exact_mean(a, _mm_srli_epi32(a, 16), odd, _mm_srli_epi32(odd, 16));
-      colour[k] = _mm_or_si128(_mm_or_si128(_mm_and_si128(y, _mm_set1_epi32(0xFF)),
-                                            _mm_and_si128(a, _mm_set1_epi32(0xFF00))),
-                               _mm_and_si128(_mm_srli_epi32(a, 8), _mm_set1_epi32(0xFF0000)));
-    }
+    yuyv_colours(top + 4 * x, bottom + 4 * x, colour);
     look_up_colours(table, colour[0], colour[1], mask + x);
   }
   scalar::skin_row_yuyv(top + 4 * x, bottom + 4 * x, width - x, table, mask + x);
@@ -60,20 +50,11 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
 
 void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, const std::uint8_t* u,
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask) {
-  const __m128i low_byte = _mm_set1_epi16(0x00FF);
   int x = 0;
   for (; x + kStep_px <= width; x += kStep_px) {
-    const __m128i t = _mm_loadu_si128(reinterpret_cast<const __m128i*>(y_top + 2 * x));
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(y_bottom + 2 * x));
-    const __m128i a = _mm_avg_epu8(t, b), odd = _mm_xor_si128(t, b);
-    const __m128i y =
-        _mm_and_si128(exact_mean(a, _mm_srli_epi16(a, 8), odd, _mm_srli_epi16(odd, 8)), low_byte);
+    const __m128i y = i420_luma(y_top + 2 * x, y_bottom + 2 * x);
     // 16-bit lanes Y | U << 8, then 32-bit colours with V above.
-    const __m128i zero = _mm_setzero_si128();
-    const __m128i u16 =
-        _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(u + x)), zero);
-    const __m128i v16 =
-        _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(v + x)), zero);
+    const __m128i u16 = chroma_lanes(u + x), v16 = chroma_lanes(v + x);
     const __m128i yu = _mm_or_si128(y, _mm_slli_epi16(u16, 8));
     look_up_colours(table, _mm_unpacklo_epi16(yu, v16), _mm_unpackhi_epi16(yu, v16), mask + x);
   }

@@ -79,6 +79,17 @@ bool available();
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                   const SkinCells& table, std::uint8_t* mask);
 }  // namespace ssse3
+
+// The three rows with AVX2 gathers, equal to the scalar ones; call only when available().
+namespace avx2 {
+bool available();
+void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
+                  const SkinCells& table, std::uint8_t* mask);
+void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int width,
+                   const SkinCells& table, std::uint8_t* mask);
+void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, const std::uint8_t* u,
+                   const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask);
+}  // namespace avx2
 #endif
 
 // Which variant skin_row_* runs in this build: "sse2", "neon" or "scalar".

@@ -6,24 +6,6 @@
 #include <tmmintrin.h>
 
 namespace handgrid::tracker::ssse3 {
-namespace {
-
-// Shuffle control: lane j (of four) takes bytes first + 6j .. first + 6j + 2 of a 16-byte
-// register, or zero where those bytes are outside it (-128 selects zero).
-__m128i colour_gather(int first) {
-  alignas(16) signed char control[16];
-  for (int j = 0; j < 4; ++j) {
-    for (int k = 0; k < 4; ++k) {
-      const int byte = first + 6 * j + k;
-      control[4 * j + k] = (k < 3 && byte >= 0 && byte < 16) ? static_cast<signed char>(byte)
-                                                             : static_cast<signed char>(-128);
-    }
-  }
-  return _mm_load_si128(reinterpret_cast<const __m128i*>(control));
-}
-
-}  // namespace
-
 bool available() { return __builtin_cpu_supports("ssse3"); }
 
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,

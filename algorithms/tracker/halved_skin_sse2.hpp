@@ -83,5 +83,48 @@ inline void bgr_means(const std::uint8_t* t, const std::uint8_t* b, __m128i h[3]
   for (int k = 0; k < 3; ++k) h[k] = exact_mean(a[k], right(a, k), odd[k], right(odd, k));
 }
 
+// Shuffle control for pshufb (SSSE3): lane j (of four) takes bytes first + 6j .. first + 6j + 2
+// of a 16-byte register, or zero where those bytes are outside it (-128 selects zero).
+inline __m128i colour_gather(int first) {
+  alignas(16) signed char control[16];
+  for (int j = 0; j < 4; ++j) {
+    for (int k = 0; k < 4; ++k) {
+      const int byte = first + 6 * j + k;
+      control[4 * j + k] = (k < 3 && byte >= 0 && byte < 16) ? static_cast<signed char>(byte)
+                                                             : static_cast<signed char>(-128);
+    }
+  }
+  return _mm_load_si128(reinterpret_cast<const __m128i*>(control));
+}
+
+// The colours Y | U << 8 | V << 16 of eight output pixels of a YUYV row pair (32 input bytes
+// each), two registers of four: Y the mean of four samples, U and V of two.
+inline void yuyv_colours(const std::uint8_t* top, const std::uint8_t* bottom, __m128i colour[2]) {
+  for (int k = 0; k < 2; ++k) {
+    const __m128i t_k = _mm_loadu_si128(reinterpret_cast<const __m128i*>(top + 16 * k));
+    const __m128i b_k = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bottom + 16 * k));
+    const __m128i a = _mm_avg_epu8(t_k, b_k), odd = _mm_xor_si128(t_k, b_k);
+    const __m128i y = exact_mean(a, _mm_srli_epi32(a, 16), odd, _mm_srli_epi32(odd, 16));
+    colour[k] = _mm_or_si128(_mm_or_si128(_mm_and_si128(y, _mm_set1_epi32(0xFF)),
+                                          _mm_and_si128(a, _mm_set1_epi32(0xFF00))),
+                             _mm_and_si128(_mm_srli_epi32(a, 8), _mm_set1_epi32(0xFF0000)));
+  }
+}
+
+// The mean Y of eight output pixels of an I420 row pair (16 luma bytes each) in 16-bit lanes.
+inline __m128i i420_luma(const std::uint8_t* y_top, const std::uint8_t* y_bottom) {
+  const __m128i t = _mm_loadu_si128(reinterpret_cast<const __m128i*>(y_top));
+  const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(y_bottom));
+  const __m128i a = _mm_avg_epu8(t, b), odd = _mm_xor_si128(t, b);
+  return _mm_and_si128(exact_mean(a, _mm_srli_epi16(a, 8), odd, _mm_srli_epi16(odd, 8)),
+                       _mm_set1_epi16(0x00FF));
+}
+
+// Eight bytes of U (or V) in 16-bit lanes.
+inline __m128i chroma_lanes(const std::uint8_t* chroma) {
+  return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(chroma)),
+                           _mm_setzero_si128());
+}
+
 }  // namespace
 }  // namespace handgrid::tracker

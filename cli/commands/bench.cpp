@@ -54,10 +54,7 @@ class OurPipeline {
         occupancy_(config.min_cameras_seeing),
         masks_(rig.cameras.size()) {}
 
-  const char* variant(tracker::ImageFormat format) const {
-    return format == tracker::ImageFormat::bgr ? lookup_.bgr_row_variant()
-                                               : tracker::skin_row_variant();
-  }
+  const char* variant(tracker::ImageFormat format) const { return lookup_.row_variant(format); }
 
   // The scale space is fused into the skin lookup: its time is in skin_us, scale_us stays 0.
   StageTimes run(const FramePairs& pairs, tracker::ImageFormat format) {

@@ -92,7 +92,7 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
     word = kind == 0 ? 0 : (kind == 1 ? ~std::uint64_t{0} : (std::uint64_t{rng()} << 32) | rng());
   }
   const SkinCells table{bricks.data()};
-  for (const int width : {1, 7, 8, 9, 37, 320}) {
+  for (const int width : {1, 7, 8, 9, 16, 17, 24, 37, 320}) {
     std::vector<std::uint8_t> top(6 * width), bottom(6 * width), u(width), v(width);
     for (auto* row : {&top, &bottom, &u, &v}) {
       for (std::uint8_t& byte : *row) byte = static_cast<std::uint8_t>(rng());
@@ -107,13 +107,87 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
       EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", ssse3";
     }
 #endif
+#if defined(__x86_64__)
+    if (avx2::available()) {
+      avx2::skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", avx2";
+    }
+#endif
     skin_row_yuyv(top.data(), bottom.data(), width, table, vector.data());
     scalar::skin_row_yuyv(top.data(), bottom.data(), width, table, scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "YUYV, width " << width << ", " << skin_row_variant();
+#if defined(__x86_64__)
+    if (avx2::available()) {
+      avx2::skin_row_yuyv(top.data(), bottom.data(), width, table, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "YUYV, width " << width << ", avx2";
+    }
+#endif
     skin_row_i420(top.data(), bottom.data(), u.data(), v.data(), width, table, vector.data());
     scalar::skin_row_i420(top.data(), bottom.data(), u.data(), v.data(), width, table,
                           scalar_mask.data());
     EXPECT_EQ(vector, scalar_mask) << "I420, width " << width << ", " << skin_row_variant();
+#if defined(__x86_64__)
+    if (avx2::available()) {
+      avx2::skin_row_i420(top.data(), bottom.data(), u.data(), v.data(), width, table,
+                          vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "I420, width " << width << ", avx2";
+    }
+#endif
+  }
+}
+
+// The vector rows this CPU can run, each format's baseline first.
+struct Rows {
+  const char* name;
+  decltype(&skin_row_bgr) bgr;
+  decltype(&skin_row_yuyv) yuyv;
+  decltype(&skin_row_i420) i420;
+};
+std::vector<Rows> vector_rows() {
+  std::vector<Rows> rows{{skin_row_variant(), skin_row_bgr, skin_row_yuyv, skin_row_i420}};
+#if defined(__x86_64__)
+  if (avx2::available()) {
+    rows.push_back({"avx2", avx2::skin_row_bgr, avx2::skin_row_yuyv, avx2::skin_row_i420});
+  }
+#endif
+  return rows;
+}
+
+// Sixteen output pixels (one AVX2 step, two SSE2 steps) against hand-computed decisions: each
+// pixel has one of two colours, in an irregular pattern, and only one of them is skin.
+TEST(HalvedSkin, VectorRowsDecideEachPixelOfAStep) {
+  const auto second_colour = [](int j) { return (0x2C71u >> j) & 1u; };  // pixels 0 4 5 6 10 11 13
+  std::vector<std::uint64_t> bgr_bricks(kColourBrickCount, 0), yuv_bricks(kColourBrickCount, 0);
+  // BGR: output pixel j's four inputs are all (12 or 13, 42, 200), so its mean is that colour:
+  // (12, 42, 200) is brick 3 | 10 << 6 | 50 << 12, bit 0 | 2 << 2 = 8; (13, 42, 200) bit 9.
+  bgr_bricks[3 | (10 << 6) | (50 << 12)] = std::uint64_t{1} << 8;
+  // YUV: Y 100 or 101 (the mean of four equal samples), U 90, V 160: (100, 90, 160) is brick
+  // 25 | 22 << 6 | 40 << 12, bit 0 | 2 << 2 | 0 << 4 = 8; (101, 90, 160) bit 9 of the same word.
+  yuv_bricks[25 | (22 << 6) | (40 << 12)] = std::uint64_t{1} << 9;
+  const SkinCells bgr_table{bgr_bricks.data()}, yuv_table{yuv_bricks.data()};
+  std::vector<std::uint8_t> bgr(6 * 16), y_plane(32), u(16, 90), v(16, 160), yuyv(4 * 16);
+  for (int i = 0; i < 32; ++i) {
+    bgr[3 * i] = static_cast<std::uint8_t>(12 + second_colour(i / 2));
+    bgr[3 * i + 1] = 42;
+    bgr[3 * i + 2] = 200;
+    y_plane[i] = static_cast<std::uint8_t>(100 + second_colour(i / 2));
+  }
+  for (int j = 0; j < 16; ++j) {
+    yuyv[4 * j] = yuyv[4 * j + 2] = static_cast<std::uint8_t>(100 + second_colour(j));
+    yuyv[4 * j + 1] = 90;
+    yuyv[4 * j + 3] = 160;
+  }
+  for (const Rows& rows : vector_rows()) {
+    std::vector<std::uint8_t> mask(16, 7);
+    rows.bgr(bgr.data(), bgr.data(), 16, bgr_table, mask.data());
+    for (int j = 0; j < 16; ++j)
+      EXPECT_EQ(mask[j], second_colour(j) ? 0 : 255) << rows.name << " BGR " << j;
+    rows.i420(y_plane.data(), y_plane.data(), u.data(), v.data(), 16, yuv_table, mask.data());
+    for (int j = 0; j < 16; ++j)
+      EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << rows.name << " I420 " << j;
+    rows.yuyv(yuyv.data(), yuyv.data(), 16, yuv_table, mask.data());
+    for (int j = 0; j < 16; ++j)
+      EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << rows.name << " YUYV " << j;
   }
 }
 
@@ -154,6 +228,10 @@ TEST(HalvedSkin, GatedBgrRowsEqualTheScalarDefinition) {
     if (ssse3::available()) {
       ssse3::skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
       EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", ssse3";
+    }
+    if (avx2::available()) {
+      avx2::skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", avx2";
     }
 #endif
   }
