@@ -99,12 +99,12 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
                    const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kBlocks_px <= width; x += kBlocks_px) {
-    // As yuyv_colours, the second block of eight in lane 1.
+    // As yuyv_colours, on 32 contiguous bytes: eight pixels per register, four per lane.
     __m256i colour[2];
     for (int k = 0; k < 2; ++k) {
-      const std::size_t at = 4 * static_cast<std::size_t>(x) + 16 * k;
-      const __m256i t_k = load_lanes(top + at, top + at + 32);
-      const __m256i b_k = load_lanes(bottom + at, bottom + at + 32);
+      const std::size_t at = 4 * static_cast<std::size_t>(x) + 32 * k;
+      const __m256i t_k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(top + at));
+      const __m256i b_k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bottom + at));
       const __m256i a = _mm256_avg_epu8(t_k, b_k), odd = _mm256_xor_si256(t_k, b_k);
       const __m256i y = exact_mean(a, _mm256_srli_epi32(a, 16), odd, _mm256_srli_epi32(odd, 16));
       colour[k] =
@@ -112,7 +112,9 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
                                           _mm256_and_si256(a, _mm256_set1_epi32(0xFF00))),
                           _mm256_and_si256(_mm256_srli_epi32(a, 8), _mm256_set1_epi32(0xFF0000)));
     }
-    look_up(table, colour[0], colour[1], mask + x);
+    // Pixels (0-3 | 4-7) and (8-11 | 12-15); look_up wants (0-3 | 8-11) and (4-7 | 12-15).
+    look_up(table, _mm256_permute2x128_si256(colour[0], colour[1], 0x20),
+            _mm256_permute2x128_si256(colour[0], colour[1], 0x31), mask + x);
   }
   scalar::skin_row_yuyv(top + 4 * x, bottom + 4 * x, width - x, table, mask + x);
 }
