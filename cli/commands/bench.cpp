@@ -14,19 +14,29 @@
 #include <opencv2/video/tracking.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <limits>
 
 namespace handgrid::cli {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Wall time, or this thread's CPU time: on a machine shared with other jobs the latter leaves
+// out the time the thread waits for a core, which the wall clock charges to whichever stage ran.
+class StageClock {
+ public:
+  explicit StageClock(bool cpu_time) : cpu_time_(cpu_time) {}
+  double now_us() const {
+    timespec t{};
+    clock_gettime(cpu_time_ ? CLOCK_THREAD_CPUTIME_ID : CLOCK_MONOTONIC, &t);
+    return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
+  }
+  double us_since(double start_us) const { return now_us() - start_us; }
 
-double us_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-}
+ private:
+  bool cpu_time_;
+};
 
 // Microseconds per frame pair of each stage, and the whole.
 struct StageTimes {
@@ -57,23 +67,23 @@ class OurPipeline {
   const char* variant(tracker::ImageFormat format) const { return lookup_.row_variant(format); }
 
   // The scale space is fused into the skin lookup: its time is in skin_us, scale_us stays 0.
-  StageTimes run(const FramePairs& pairs, tracker::ImageFormat format) {
+  StageTimes run(const FramePairs& pairs, tracker::ImageFormat format, const StageClock& clock) {
     StageTimes t;
     for (const auto& images : pairs) {
-      auto start = Clock::now();
+      double start = clock.now_us();
       for (std::size_t c = 0; c < images.size(); ++c) {
         lookup_.mask_half(images[c], format, masks_[c]);
       }
-      t.skin_us += us_since(start);
-      start = Clock::now();
+      t.skin_us += clock.us_since(start);
+      start = clock.now_us();
       occupancy_.compute(rectangles_, masks_, likelihood_);
-      t.cells_us += us_since(start);
-      start = Clock::now();
+      t.cells_us += clock.us_since(start);
+      start = clock.now_us();
       for (tracker::HandKalman& k : kalman_) {
         k.predict(1.0 / 60.0);
         k.update({0.8, 0.1, 0.1});
       }
-      t.kalman_us += us_since(start);
+      t.kalman_us += clock.us_since(start);
     }
     return t;
   }
@@ -114,13 +124,13 @@ class OpencvReference {
   }
 
   // A camera's native frames go through cv::cvtColor to BGR first (convert_us).
-  StageTimes run(const FramePairs& pairs, tracker::ImageFormat format) {
+  StageTimes run(const FramePairs& pairs, tracker::ImageFormat format, const StageClock& clock) {
     StageTimes t;
     const float hue_range[] = {0, 180}, saturation_range[] = {0, 256};
     const float* ranges[] = {hue_range, saturation_range};
     const int channels[] = {0, 1};
     for (const auto& images : pairs) {
-      auto start = Clock::now();
+      double start = clock.now_us();
       for (std::size_t c = 0; c < images.size(); ++c) {
         if (format == tracker::ImageFormat::bgr) {
           cameras_[c].bgr = images[c];
@@ -130,21 +140,21 @@ class OpencvReference {
                                                             : cv::COLOR_YUV2BGR_I420);
         }
       }
-      t.convert_us += us_since(start);
-      start = Clock::now();
+      t.convert_us += clock.us_since(start);
+      start = clock.now_us();
       for (std::size_t c = 0; c < images.size(); ++c) {
         const cv::Mat& bgr = cameras_[c].bgr;
         cv::resize(bgr, cameras_[c].scaled, {bgr.cols / 2, bgr.rows / 2}, 0, 0, cv::INTER_AREA);
       }
-      t.scale_us += us_since(start);
-      start = Clock::now();
+      t.scale_us += clock.us_since(start);
+      start = clock.now_us();
       for (Camera& cam : cameras_) {
         cv::cvtColor(cam.scaled, cam.hsv, cv::COLOR_BGR2HSV);
         cv::calcBackProject(&cam.hsv, 1, channels, histogram_, cam.probability, ranges, 1.0);
         cv::threshold(cam.probability, cam.mask, threshold_ - 1e-6, 255.0, cv::THRESH_BINARY);
       }
-      t.skin_us += us_since(start);
-      start = Clock::now();
+      t.skin_us += clock.us_since(start);
+      start = clock.now_us();
       for (Camera& cam : cameras_) cv::integral(cam.mask, cam.integral, CV_64F);
       likelihood_.resize(static_cast<std::size_t>(rectangles_.cell_count()));
       for (int cell = 0; cell < rectangles_.cell_count(); ++cell) {
@@ -161,14 +171,14 @@ class OpencvReference {
         }
         likelihood_[static_cast<std::size_t>(cell)] = seeing >= 2 ? product : 0.0;
       }
-      t.cells_us += us_since(start);
-      start = Clock::now();
+      t.cells_us += clock.us_since(start);
+      start = clock.now_us();
       const cv::Mat measurement = (cv::Mat_<double>(3, 1) << 0.8, 0.1, 0.1);
       for (cv::KalmanFilter& k : kalman_) {
         k.predict();
         k.correct(measurement);
       }
-      t.kalman_us += us_since(start);
+      t.kalman_us += clock.us_since(start);
     }
     return t;
   }
@@ -244,6 +254,9 @@ int run_bench(const Arguments& args) {
               "pixel layout fed to both sides: bgr (recordings), yuyv (V4L2 cameras) or i420 "
               "(decoded MJPEG); the reference converts yuyv and i420 to BGR with cvtColor",
               "bgr")
+      .flag("cpu-time",
+            "time each stage in this thread's CPU time instead of wall time (for a machine "
+            "shared with other jobs)")
       .flag("json", "print one JSON line");
   if (!cli.parse(args)) return 0;
   const formats::RecordingReader recording = formats::RecordingReader::open(cli.get("recording"));
@@ -265,22 +278,23 @@ int run_bench(const Arguments& args) {
   tracker::HandTracker tracker(recording.calibration(), config,
                                tracker::SkinModel::default_model());
 
+  const StageClock clock(cli.get_flag("cpu-time"));
   StageTimes best_ours{kInf, kInf, kInf, kInf, kInf}, best_reference{kInf, kInf, kInf, kInf, kInf};
   double best_tracker_us = kInf;
   const double n = static_cast<double>(count);
   for (int round = 0; round < rounds; ++round) {
-    StageTimes a = ours.run(pairs, format), b = reference.run(pairs, format);
+    StageTimes a = ours.run(pairs, format, clock), b = reference.run(pairs, format, clock);
     for (double* v : {&a.convert_us, &a.scale_us, &a.skin_us, &a.cells_us, &a.kalman_us,
                       &b.convert_us, &b.scale_us, &b.skin_us, &b.cells_us, &b.kalman_us}) {
       *v /= n;
     }
     best_ours.keep_minimum(a);
     best_reference.keep_minimum(b);
-    const auto start = Clock::now();
+    const double start = clock.now_us();
     for (std::size_t i = 0; i < count; ++i) {
       tracker.update(pairs[i], format, recording.frames()[i].t_us + round * 1000000000LL);
     }
-    best_tracker_us = std::min(best_tracker_us, us_since(start) / n);
+    best_tracker_us = std::min(best_tracker_us, clock.us_since(start) / n);
   }
   const double speedup = best_reference.total() / best_ours.total();
   if (cli.get_flag("json")) {
@@ -288,16 +302,19 @@ int run_bench(const Arguments& args) {
         "{\"frames\":%zu,\"format\":\"%s\",\"rows\":\"%s\",\"pipeline_us_per_pair\":%.1f,\"opencv_"
         "reference_us_per_"
         "pair\":%.1f,"
-        "\"speedup\":%.2f,\"whole_tracker_us_per_pair\":%.1f,\"stages\":{\"pipeline\":%s,"
+        "\"speedup\":%.2f,\"clock\":\"%s\",\"whole_tracker_us_per_pair\":%.1f,\"stages\":{"
+        "\"pipeline\":%s,"
         "\"opencv_reference\":%s}}\n",
         count, cli.get("format").c_str(), ours.variant(format), best_ours.total(),
-        best_reference.total(), speedup, best_tracker_us, stages_json(best_ours).c_str(),
-        stages_json(best_reference).c_str());
+        best_reference.total(), speedup, cli.get_flag("cpu-time") ? "thread_cpu" : "wall",
+        best_tracker_us, stages_json(best_ours).c_str(), stages_json(best_reference).c_str());
     return 0;
   }
   std::printf(
-      "%zu frame pairs (%s, %s rows), %d rounds, fastest round per stage, us per frame pair\n",
-      count, cli.get("format").c_str(), ours.variant(format), rounds);
+      "%zu frame pairs (%s, %s rows), %d rounds, fastest round per stage, us (%s) per frame "
+      "pair\n",
+      count, cli.get("format").c_str(), ours.variant(format), rounds,
+      cli.get_flag("cpu-time") ? "thread CPU time" : "wall time");
   std::printf("  stage         ours   opencv\n");
   std::printf("  convert    (fused)  %7.1f  (opencv: to BGR)\n", best_reference.convert_us);
   std::printf("  scale      (fused)  %7.1f\n", best_reference.scale_us);
