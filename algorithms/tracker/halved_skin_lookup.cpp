@@ -71,6 +71,8 @@ HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
       bgr_row_(skin_row_bgr),
       yuyv_row_(skin_row_yuyv),
       i420_row_(skin_row_i420),
+      yuyv_unhalved_row_(scalar::skin_row_yuyv_unhalved),
+      i420_unhalved_row_(scalar::skin_row_i420_unhalved),
       bgr_row_variant_(skin_row_variant()),
       yuv_row_variant_(skin_row_variant()) {
 #if defined(__x86_64__)
@@ -78,6 +80,8 @@ HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
     bgr_row_ = avx2::skin_row_bgr;
     yuyv_row_ = avx2::skin_row_yuyv;
     i420_row_ = avx2::skin_row_i420;
+    yuyv_unhalved_row_ = avx2::skin_row_yuyv_unhalved;
+    i420_unhalved_row_ = avx2::skin_row_i420_unhalved;
     bgr_row_variant_ = yuv_row_variant_ = "avx2";
   } else if (ssse3::available()) {
     bgr_row_ = ssse3::skin_row_bgr;
@@ -127,26 +131,18 @@ void HalvedSkinLookup::mask_yuv(const cv::Mat& image, ImageFormat format, cv::Ma
   const cv::Size picture = picture_size(image, format);
   mask.create(picture, CV_8U);
   const SkinCells yuv{yuv_bricks_.data()};
-  const auto decide = [&](std::uint8_t y, std::uint8_t u, std::uint8_t v) {
-    return skin_of(yuv, y, u, v);
-  };
   const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
   const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
   for (int row = 0; row < picture.height; ++row) {
     std::uint8_t* out = mask.ptr<std::uint8_t>(row);
     if (format == ImageFormat::yuyv) {
-      const std::uint8_t* in = image.ptr<std::uint8_t>(row);
-      for (int x = 0; x < picture.width; x += 2, in += 4) {
-        out[x] = decide(in[0], in[1], in[3]);
-        out[x + 1] = decide(in[2], in[1], in[3]);
-      }
+      yuyv_unhalved_row_(image.ptr<std::uint8_t>(row), picture.width, yuv, out);
       continue;
     }
-    const std::uint8_t* y = y_plane + static_cast<std::size_t>(row) * picture.width;
     const std::uint8_t* u =
         y_plane + luma + static_cast<std::size_t>(row / 2) * (picture.width / 2);
-    const std::uint8_t* v = u + luma / 4;
-    for (int x = 0; x < picture.width; ++x) out[x] = decide(y[x], u[x / 2], v[x / 2]);
+    i420_unhalved_row_(y_plane + static_cast<std::size_t>(row) * picture.width, u, u + luma / 4,
+                       picture.width, yuv, out);
   }
 }
 

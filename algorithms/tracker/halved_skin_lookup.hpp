@@ -43,6 +43,9 @@ class HalvedSkinLookup {
   PackedRow bgr_row_, yuyv_row_;
   void (*i420_row_)(const std::uint8_t*, const std::uint8_t*, const std::uint8_t*,
                     const std::uint8_t*, int, const SkinCells&, std::uint8_t*);
+  void (*yuyv_unhalved_row_)(const std::uint8_t*, int, const SkinCells&, std::uint8_t*);
+  void (*i420_unhalved_row_)(const std::uint8_t*, const std::uint8_t*, const std::uint8_t*, int,
+                             const SkinCells&, std::uint8_t*);
   const char *bgr_row_variant_, *yuv_row_variant_;
 };
 

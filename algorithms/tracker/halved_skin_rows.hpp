@@ -62,8 +62,14 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
 void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, const std::uint8_t* u,
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask);
 
-// Plain one-pixel-at-a-time definitions of the same rows, which the SIMD variants must equal.
+// Plain one-pixel-at-a-time definitions of the same rows, which the SIMD variants must equal,
+// and of the rows without halving, for a picture already at the scale level (an MJPEG frame
+// shrunk while decoding): `width` output pixels from `width` input pixels (even for YUYV).
 namespace scalar {
+void skin_row_yuyv_unhalved(const std::uint8_t* row, int width, const SkinCells& table,
+                            std::uint8_t* mask);
+void skin_row_i420_unhalved(const std::uint8_t* y, const std::uint8_t* u, const std::uint8_t* v,
+                            int width, const SkinCells& table, std::uint8_t* mask);
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                   const SkinCells& table, std::uint8_t* mask);
 void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int width,
@@ -80,7 +86,7 @@ void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width
                   const SkinCells& table, std::uint8_t* mask);
 }  // namespace ssse3
 
-// The three rows with AVX2 gathers, equal to the scalar ones; call only when available().
+// The rows with AVX2 gathers, equal to the scalar ones; call only when available().
 namespace avx2 {
 bool available();
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
@@ -89,6 +95,10 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
                    const SkinCells& table, std::uint8_t* mask);
 void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, const std::uint8_t* u,
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask);
+void skin_row_yuyv_unhalved(const std::uint8_t* row, int width, const SkinCells& table,
+                            std::uint8_t* mask);
+void skin_row_i420_unhalved(const std::uint8_t* y, const std::uint8_t* u, const std::uint8_t* v,
+                            int width, const SkinCells& table, std::uint8_t* mask);
 }  // namespace avx2
 #endif
 

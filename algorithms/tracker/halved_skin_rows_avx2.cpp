@@ -139,4 +139,39 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
   scalar::skin_row_i420(y_top + 2 * x, y_bottom + 2 * x, u + x, v + x, width - x, table, mask + x);
 }
 
+void skin_row_yuyv_unhalved(const std::uint8_t* row, int width, const SkinCells& table,
+                            std::uint8_t* mask) {
+  int x = 0;
+  for (; x + kBlocks_px <= width; x += kBlocks_px) {
+    // Per 32-bit lane Y0 U Y1 V of a pixel pair, pairs 0-3 | 4-7: the even pixels' colours
+    // Y0 | U << 8 | V << 16 and the odd ones' Y1 | U << 8 | V << 16, interleaved back.
+    const __m256i pairs = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + 2 * x));
+    const __m256i chroma =
+        _mm256_or_si256(_mm256_and_si256(pairs, _mm256_set1_epi32(0xFF00)),
+                        _mm256_and_si256(_mm256_srli_epi32(pairs, 8), _mm256_set1_epi32(0xFF0000)));
+    const __m256i even = _mm256_or_si256(chroma, _mm256_and_si256(pairs, _mm256_set1_epi32(0xFF)));
+    const __m256i odd = _mm256_or_si256(
+        chroma, _mm256_and_si256(_mm256_srli_epi32(pairs, 16), _mm256_set1_epi32(0xFF)));
+    look_up(table, _mm256_unpacklo_epi32(even, odd), _mm256_unpackhi_epi32(even, odd), mask + x);
+  }
+  scalar::skin_row_yuyv_unhalved(row + 2 * x, width - x, table, mask + x);
+}
+
+void skin_row_i420_unhalved(const std::uint8_t* y, const std::uint8_t* u, const std::uint8_t* v,
+                            int width, const SkinCells& table, std::uint8_t* mask) {
+  int x = 0;
+  for (; x + kBlocks_px <= width; x += kBlocks_px) {
+    // Each chroma sample serves two pixels: its byte doubled, then widened with the luma.
+    const auto chroma = [x](const std::uint8_t* plane) {
+      const __m128i samples = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(plane + x / 2));
+      return _mm256_cvtepu8_epi16(_mm_unpacklo_epi8(samples, samples));
+    };
+    const __m256i luma =
+        _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + x)));
+    const __m256i yu = _mm256_or_si256(luma, _mm256_slli_epi16(chroma(u), 8)), v16 = chroma(v);
+    look_up(table, _mm256_unpacklo_epi16(yu, v16), _mm256_unpackhi_epi16(yu, v16), mask + x);
+  }
+  scalar::skin_row_i420_unhalved(y + x, u + x / 2, v + x / 2, width - x, table, mask + x);
+}
+
 }  // namespace handgrid::tracker::avx2

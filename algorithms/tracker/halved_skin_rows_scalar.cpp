@@ -32,4 +32,17 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
   }
 }
 
+void skin_row_yuyv_unhalved(const std::uint8_t* row, int width, const SkinCells& table,
+                            std::uint8_t* mask) {
+  for (int x = 0; x + 1 < width; x += 2, row += 4) {
+    mask[x] = skin_of(table, row[0], row[1], row[3]);
+    mask[x + 1] = skin_of(table, row[2], row[1], row[3]);
+  }
+}
+
+void skin_row_i420_unhalved(const std::uint8_t* y, const std::uint8_t* u, const std::uint8_t* v,
+                            int width, const SkinCells& table, std::uint8_t* mask) {
+  for (int x = 0; x < width; ++x) mask[x] = skin_of(table, y[x], u[x / 2], v[x / 2]);
+}
+
 }  // namespace handgrid::tracker::scalar

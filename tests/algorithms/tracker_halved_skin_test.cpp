@@ -131,6 +131,16 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
       avx2::skin_row_i420(top.data(), bottom.data(), u.data(), v.data(), width, table,
                           vector.data());
       EXPECT_EQ(vector, scalar_mask) << "I420, width " << width << ", avx2";
+      // Without halving: `width` pixels of YUYV (even widths) and of I420.
+      const int even = width & ~1;
+      std::vector<std::uint8_t> whole(even), scalar_whole(even);
+      avx2::skin_row_yuyv_unhalved(top.data(), even, table, whole.data());
+      scalar::skin_row_yuyv_unhalved(top.data(), even, table, scalar_whole.data());
+      EXPECT_EQ(whole, scalar_whole) << "YUYV unhalved, width " << even << ", avx2";
+      avx2::skin_row_i420_unhalved(top.data(), u.data(), v.data(), width, table, vector.data());
+      scalar::skin_row_i420_unhalved(top.data(), u.data(), v.data(), width, table,
+                                     scalar_mask.data());
+      EXPECT_EQ(vector, scalar_mask) << "I420 unhalved, width " << width << ", avx2";
     }
 #endif
   }
@@ -188,6 +198,42 @@ TEST(HalvedSkin, VectorRowsDecideEachPixelOfAStep) {
     rows.yuyv(yuyv.data(), yuyv.data(), 16, yuv_table, mask.data());
     for (int j = 0; j < 16; ++j)
       EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << rows.name << " YUYV " << j;
+  }
+}
+
+// The rows without halving, sixteen pixels against hand-computed decisions: pixel j has Y 100 or
+// 101 (irregular pattern), U 90 and V 160, of which only (101, 90, 160) is skin (brick
+// 25 | 22 << 6 | 40 << 12, bit 9).
+TEST(HalvedSkin, UnhalvedRowsDecideEachPixel) {
+  const auto second_colour = [](int j) { return (0x2C71u >> j) & 1u; };
+  std::vector<std::uint64_t> bricks(kColourBrickCount, 0);
+  bricks[25 | (22 << 6) | (40 << 12)] = std::uint64_t{1} << 9;
+  const SkinCells table{bricks.data()};
+  std::vector<std::uint8_t> y(16), u(8, 90), v(8, 160), yuyv(32);
+  for (int j = 0; j < 16; ++j) {
+    y[j] = static_cast<std::uint8_t>(100 + second_colour(j));
+    yuyv[2 * j] = y[j];
+    yuyv[2 * j + 1] = j % 2 == 0 ? 90 : 160;
+  }
+  using YuyvRow = decltype(&scalar::skin_row_yuyv_unhalved);
+  using I420Row = decltype(&scalar::skin_row_i420_unhalved);
+  std::vector<std::pair<YuyvRow, I420Row>> rows{
+      {scalar::skin_row_yuyv_unhalved, scalar::skin_row_i420_unhalved}};
+#if defined(__x86_64__)
+  if (avx2::available()) {
+    rows.emplace_back(avx2::skin_row_yuyv_unhalved, avx2::skin_row_i420_unhalved);
+  }
+#endif
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::vector<std::uint8_t> mask(16, 7);
+    rows[k].first(yuyv.data(), 16, table, mask.data());
+    for (int j = 0; j < 16; ++j) {
+      EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << "variant " << k << ", YUYV " << j;
+    }
+    rows[k].second(y.data(), u.data(), v.data(), 16, table, mask.data());
+    for (int j = 0; j < 16; ++j) {
+      EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << "variant " << k << ", I420 " << j;
+    }
   }
 }
 
@@ -253,6 +299,24 @@ double disagreement(const cv::Mat& ours, const cv::Mat& reference) {
   EXPECT_EQ(ours.size(), reference.size());
   return static_cast<double>(cv::countNonZero(ours != reference)) /
          static_cast<double>(reference.total());
+}
+
+// A picture at the scale level already (mask_yuv): the same decision as OpenCV's conversion to
+// BGR followed by the HSV histogram mask, pixel by pixel.
+TEST(HalvedSkin, UnhalvedYuvAgreesWithTheFloatReference) {
+  const CameraCalibration& camera = test::front_and_side_rig().cameras[0];
+  cv::Mat half;
+  cv::resize(noisy_scene(camera), half, {320, 240}, 0.0, 0.0, cv::INTER_AREA);
+  const cv::Mat i420 = to_i420(half), yuyv = to_yuyv(i420);
+  cv::Mat ours, bgr_of_i420, bgr_of_yuyv;
+  cv::cvtColor(i420, bgr_of_i420, cv::COLOR_YUV2BGR_I420);
+  cv::cvtColor(yuyv, bgr_of_yuyv, cv::COLOR_YUV2BGR_YUYV);
+  const cv::Mat reference_i420 = SkinModel::default_model().skin_mask(bgr_of_i420, 0.4f);
+  ASSERT_GT(cv::countNonZero(reference_i420), 200);
+  lookup().mask_yuv(i420, ImageFormat::i420, ours);
+  EXPECT_LT(disagreement(ours, reference_i420), 0.001);
+  lookup().mask_yuv(yuyv, ImageFormat::yuyv, ours);
+  EXPECT_LT(disagreement(ours, SkinModel::default_model().skin_mask(bgr_of_yuyv, 0.4f)), 0.001);
 }
 
 TEST(HalvedSkin, EachFormatAgreesWithTheFloatReference) {

@@ -1,6 +1,7 @@
 // Google Benchmark cases of the tracker kernels beside the OpenCV calls they replace, over image
 // size (scale-space level) and grid step. Not a test: run bin/handgrid_tracker_kernels_benchmark.
 #include "algorithms/tracker/halved_skin_lookup.hpp"
+#include "algorithms/tracker/halved_skin_rows.hpp"
 #include "algorithms/tracker/integer_kernels.hpp"
 #include "algorithms/tracker/occupancy_likelihood.hpp"
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
@@ -57,31 +58,129 @@ void BM_HsvHistogramMask(benchmark::State& state) {
 }
 
 // The fused halving and lookup from 640x480 in each format: range(0) is an ImageFormat.
+// The 640x480 scene in `format`: YUYV with the I420 samples, each chroma row serving two rows.
+cv::Mat scene_in(ImageFormat format) {
+  const cv::Mat bgr = scene(0);
+  if (format == ImageFormat::bgr) return bgr;
+  cv::Mat i420;
+  cv::cvtColor(bgr, i420, cv::COLOR_BGR2YUV_I420);
+  if (format == ImageFormat::i420) return i420;
+  cv::Mat yuyv(480, 640, CV_8UC2);
+  const std::uint8_t* y_plane = i420.ptr<std::uint8_t>(0);
+  for (int y = 0; y < 480; ++y) {
+    std::uint8_t* out = yuyv.ptr<std::uint8_t>(y);
+    for (int x = 0; x < 320; ++x) {
+      out[4 * x] = y_plane[y * 640 + 2 * x];
+      out[4 * x + 1] = y_plane[640 * 480 + (y / 2) * 320 + x];
+      out[4 * x + 2] = y_plane[y * 640 + 2 * x + 1];
+      out[4 * x + 3] = y_plane[640 * 480 * 5 / 4 + (y / 2) * 320 + x];
+    }
+  }
+  return yuyv;
+}
+
 void BM_HalvedSkinLookup(benchmark::State& state) {
   static const SkinLookup colours(SkinModel::default_model(), 0.4f);
   static const HalvedSkinLookup lookup(colours);
   const auto format = static_cast<ImageFormat>(state.range(0));
-  const cv::Mat bgr = scene(0);
-  cv::Mat image, mask;
-  if (format == ImageFormat::bgr) image = bgr;
-  if (format != ImageFormat::bgr) cv::cvtColor(bgr, image, cv::COLOR_BGR2YUV_I420);
+  const cv::Mat image = scene_in(format);
+  cv::Mat mask;
+  state.SetLabel(lookup.row_variant(format));
+  for (auto _ : state) lookup.mask_half(image, format, mask);
+  state.SetItemsProcessed(state.iterations() * 640 * 480);
+}
+
+// One variant of the fused rows over a 640x480 picture: range(0) an ImageFormat, range(1) 0 for
+// the build's baseline rows (SSE2 or NEON), 1 for AVX2, 2 for SSSE3 (BGR). The table is the
+// built-in model's BGR table for every format: the figures compare variants, not formats.
+void BM_SkinRows(benchmark::State& state) {
+  static const std::vector<std::uint64_t> bricks = [] {
+    const SkinLookup colours(SkinModel::default_model(), 0.4f);
+    std::vector<std::uint64_t> words(kColourBrickCount, 0);
+    for (int b = 0; b < 256; ++b) {
+      for (int g = 0; g < 256; ++g) {
+        for (int r = 0; r < 256; ++r) {
+          const auto b8 = static_cast<std::uint8_t>(b), g8 = static_cast<std::uint8_t>(g),
+                     r8 = static_cast<std::uint8_t>(r);
+          if (colours.is_skin(b8, g8, r8)) {
+            words[colour_brick(b8, g8, r8)] |= std::uint64_t{1} << brick_bit(b8, g8, r8);
+          }
+        }
+      }
+    }
+    return words;
+  }();
+  const SkinCells table{bricks.data()};
+  const auto format = static_cast<ImageFormat>(state.range(0));
+  auto bgr = skin_row_bgr;
+  auto yuyv = skin_row_yuyv;
+  auto i420 = skin_row_i420;
+#if defined(__x86_64__)
+  if (state.range(1) == 1) {
+    if (!avx2::available()) {
+      state.SkipWithError("this CPU has no AVX2");
+      return;
+    }
+    bgr = avx2::skin_row_bgr;
+    yuyv = avx2::skin_row_yuyv;
+    i420 = avx2::skin_row_i420;
+  }
+  if (state.range(1) == 2) bgr = ssse3::skin_row_bgr;
+  state.SetLabel(state.range(1) == 0 ? skin_row_variant()
+                                     : (state.range(1) == 1 ? "avx2" : "ssse3"));
+#else
+  if (state.range(1) != 0) {
+    state.SkipWithError("the AVX2 and SSSE3 rows are x86-64 code");
+    return;
+  }
+  state.SetLabel(skin_row_variant());
+#endif
+  const cv::Mat image = scene_in(format);
+  std::vector<std::uint8_t> mask(320 * 240);
+  const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
+  for (auto _ : state) {
+    for (int y = 0; y < 240; ++y) {
+      std::uint8_t* out = mask.data() + 320 * y;
+      if (format == ImageFormat::bgr) {
+        bgr(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), 320, table, out);
+      } else if (format == ImageFormat::yuyv) {
+        yuyv(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), 320, table, out);
+      } else {
+        const std::uint8_t* u = y_plane + 640 * 480 + 320 * y;
+        i420(y_plane + 640 * 2 * y, y_plane + 640 * (2 * y + 1), u, u + 320 * 240, 320, table, out);
+      }
+    }
+    benchmark::DoNotOptimize(mask.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 640 * 480);
+}
+
+// The lookup of a YUYV or I420 picture already at 320x240 (an MJPEG frame shrunk while
+// decoding): range(0) is an ImageFormat.
+void BM_MaskYuvAtScale(benchmark::State& state) {
+  static const SkinLookup colours(SkinModel::default_model(), 0.4f);
+  static const HalvedSkinLookup lookup(colours);
+  const auto format = static_cast<ImageFormat>(state.range(0));
+  cv::Mat half, i420, mask;
+  cv::resize(scene(0), half, {320, 240}, 0, 0, cv::INTER_AREA);
+  cv::cvtColor(half, i420, cv::COLOR_BGR2YUV_I420);
+  cv::Mat image = i420;
   if (format == ImageFormat::yuyv) {
-    // The I420 samples repacked, each chroma row serving two picture rows.
-    const cv::Mat i420 = image;
-    image.create(480, 640, CV_8UC2);
+    image.create(240, 320, CV_8UC2);
     const std::uint8_t* y_plane = i420.ptr<std::uint8_t>(0);
-    for (int y = 0; y < 480; ++y) {
+    for (int y = 0; y < 240; ++y) {
       std::uint8_t* out = image.ptr<std::uint8_t>(y);
-      for (int x = 0; x < 320; ++x) {
-        out[4 * x] = y_plane[y * 640 + 2 * x];
-        out[4 * x + 1] = y_plane[640 * 480 + (y / 2) * 320 + x];
-        out[4 * x + 2] = y_plane[y * 640 + 2 * x + 1];
-        out[4 * x + 3] = y_plane[640 * 480 * 5 / 4 + (y / 2) * 320 + x];
+      for (int x = 0; x < 160; ++x) {
+        out[4 * x] = y_plane[y * 320 + 2 * x];
+        out[4 * x + 1] = y_plane[320 * 240 + (y / 2) * 160 + x];
+        out[4 * x + 2] = y_plane[y * 320 + 2 * x + 1];
+        out[4 * x + 3] = y_plane[320 * 240 * 5 / 4 + (y / 2) * 160 + x];
       }
     }
   }
-  for (auto _ : state) lookup.mask_half(image, format, mask);
-  state.SetItemsProcessed(state.iterations() * 640 * 480);
+  state.SetLabel(lookup.row_variant(format));
+  for (auto _ : state) lookup.mask_yuv(image, format, mask);
+  state.SetItemsProcessed(state.iterations() * 320 * 240);
 }
 
 // range(0): grid step in millimetres (50, 20, 10); masks at scale level 1.
@@ -114,6 +213,17 @@ BENCHMARK(BM_HalveBgr);
 BENCHMARK(BM_OpencvResizeArea);
 BENCHMARK(BM_HalvedSkinLookup)
     ->Arg(static_cast<int>(ImageFormat::bgr))
+    ->Arg(static_cast<int>(ImageFormat::yuyv))
+    ->Arg(static_cast<int>(ImageFormat::i420));
+BENCHMARK(BM_SkinRows)
+    ->Args({static_cast<int>(ImageFormat::bgr), 0})
+    ->Args({static_cast<int>(ImageFormat::bgr), 2})
+    ->Args({static_cast<int>(ImageFormat::bgr), 1})
+    ->Args({static_cast<int>(ImageFormat::yuyv), 0})
+    ->Args({static_cast<int>(ImageFormat::yuyv), 1})
+    ->Args({static_cast<int>(ImageFormat::i420), 0})
+    ->Args({static_cast<int>(ImageFormat::i420), 1});
+BENCHMARK(BM_MaskYuvAtScale)
     ->Arg(static_cast<int>(ImageFormat::yuyv))
     ->Arg(static_cast<int>(ImageFormat::i420));
 BENCHMARK(BM_SkinLookupMask)->Arg(0)->Arg(1)->Arg(2);
