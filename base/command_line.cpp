@@ -111,6 +111,14 @@ std::string CommandLine::help() const {
   return out.str();
 }
 
+bool CommandLine::takes_value(const std::string& arg) const {
+  if (arg.rfind("--", 0) != 0) return false;
+  for (const Spec& s : specs_) {
+    if ("--" + s.name == arg) return !s.is_flag && !s.is_positional;
+  }
+  return false;
+}
+
 bool CommandLine::has(const std::string& name) const {
   return values_.count(name) > 0 || spec(name).default_value.has_value();
 }

@@ -35,6 +35,10 @@ class CommandLine {
 
   std::string help() const;
 
+  // Whether `arg` is the --name of a declared option that takes a value, so that commands with
+  // any number of positionals can tell an option's value from a positional before parse().
+  bool takes_value(const std::string& arg) const;
+
   bool has(const std::string& name) const;
   std::string get(const std::string& name) const;
   long long get_int(const std::string& name, long long min, long long max) const;

@@ -65,6 +65,17 @@ TEST(Programs, SimulateWritesARecordingTheReaderAccepts) {
   EXPECT_EQ(image.rows, 480);
 }
 
+// evaluate-tracking takes any number of recordings, so it must know which options take a value:
+// `--skin-model FILE` as two words reaches the skin model reader, which names the file.
+TEST(Programs, EvaluateTrackingTakesOptionValuesAsSeparateWords) {
+  const ProgramRun r = run_program((kBin / "handgrid").string() + " evaluate-tracking " +
+                                   short_recording().string() +
+                                   " --skin-model /nonexistent/skin.yaml --float-reference");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("/nonexistent/skin.yaml"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("needs a value"), std::string::npos) << r.output;
+}
+
 TEST(Programs, SimulateIsDeterministicForASeed) {
   const auto again = fresh_dir("recording_again");
   // The same program as the fixture's (a cross build's fixture renders natively).
