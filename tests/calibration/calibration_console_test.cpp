@@ -11,10 +11,22 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdlib>
+#include <string>
 #include <thread>
 
 namespace handgrid::daemon {
 namespace {
+
+// The feeder's pace and the deadlines here are wall-clock times, multiplied by
+// HANDGRID_TEST_TIME_SCALE (1 when unset). The aarch64 test preset sets it: under qemu-aarch64
+// the board detection runs about a hundred times slower than natively, and a pose shown for 60 ms
+// passes before the capture has looked at it four times.
+std::chrono::milliseconds scaled(std::chrono::milliseconds native) {
+  const char* text = std::getenv("HANDGRID_TEST_TIME_SCALE");
+  const int scale = text ? std::atoi(text) : 1;
+  return native * (scale > 1 ? scale : 1);
+}
 
 // Publishes each camera's frames into the tap over and over, as the capture threads would.
 class TapFeeder {
@@ -29,7 +41,7 @@ class TapFeeder {
           frame.sequence = static_cast<std::int64_t>(i);
           tap_->publish(camera, frame);
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        std::this_thread::sleep_for(scaled(std::chrono::milliseconds(5)));
       }
     });
   }
@@ -52,10 +64,10 @@ std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-// Streams a reply until `until` appears in its output or a minute passes.
+// Streams a reply until `until` appears in its output or a (scaled) minute passes.
 std::string stream_until(const ConsoleReply& reply, const std::string& until) {
   std::string out = reply.text;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  const auto deadline = std::chrono::steady_clock::now() + scaled(std::chrono::minutes(1));
   while (reply.stream && out.find(until) == std::string::npos &&
          std::chrono::steady_clock::now() < deadline) {
     out += reply.stream();
@@ -84,6 +96,7 @@ TEST(CalibrationConsole, IntrinsicsCaptureShowsProgressAndAVerdict) {
   CalibrateCommandSetup setup{tap, fresh_dir("intrinsics") / "calibration.yaml", {}, {}};
   setup.capture.target_views = 4;
   setup.capture.require_coverage = false;
+  setup.capture.timeout = scaled(setup.capture.timeout);
   add_calibrate_command(interpreter, setup);
   TapFeeder feeder(tap, {frames, frames});
 
@@ -115,9 +128,9 @@ TEST(CalibrationConsole, ExtrinsicsSaveNeedsUnlockAndKeepsTheOldFile) {
 
   auto tap = std::make_shared<FrameTap>(2);
   CommandInterpreter interpreter("1234");
-  add_calibrate_command(interpreter, {tap, file, {}, std::chrono::milliseconds(5000)});
+  add_calibrate_command(interpreter, {tap, file, {}, scaled(std::chrono::milliseconds(5000))});
   const DaemonConfig config;  // the simulated workbench's volume and zones
-  add_selftest_command(interpreter, config, {tap, file, std::chrono::milliseconds(5000)});
+  add_selftest_command(interpreter, config, {tap, file, scaled(std::chrono::milliseconds(5000))});
   TapFeeder feeder(tap, {{view0}, {view1}});
   char at[96];
   std::snprintf(at, sizeof at, "%.4f,%.4f,%.4f", desk.first_corner_m[0], desk.first_corner_m[1],
