@@ -23,4 +23,8 @@ add_library(handgrid_recognition
   workflow_features.cpp
 )
 handgrid_target_defaults(handgrid_recognition)
+# The emission scores' quadratic forms in NEON: every AArch64 core has it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
+  target_sources(handgrid_recognition PRIVATE emission_scores_neon.cpp)
+endif()
 target_link_libraries(handgrid_recognition PUBLIC handgrid_algorithms)

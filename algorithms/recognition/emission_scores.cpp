@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -61,6 +62,11 @@ FixedEmissionScores::FixedEmissionScores(const CompositeHmm& model) {
       log_normaliser_.push_back(ScoreTraits<std::int32_t>::from_nats(log_normaliser(s)));
     }
   }
+  if (std::all_of(weight_.begin(), weight_.end(), [](std::int64_t w) {
+        return w >= 0 && w <= std::numeric_limits<std::uint32_t>::max();
+      })) {
+    narrow_weight_.assign(weight_.begin(), weight_.end());
+  }
 }
 
 void FixedEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -68,23 +74,67 @@ void FixedEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
   // diff^2 is in 2^-16, the weight in 2^-16: the product is in 2^-32 nat, and a score unit is
   // 2^-10 nat, so the sum is shifted right by 22.
   constexpr int kShift = 2 * kFeatureFractionBits + kWeightFractionBits - 10;
-  std::int64_t xq[kMaxFixedDimension];
-  const int d = dimension_;
-  for (int k = 0; k < d; ++k) xq[k] = quantise(x[k]);
-  const std::size_t states = log_normaliser_.size();
-  out.resize(states);
-  for (std::size_t i = 0; i < states; ++i) {
-    const std::int32_t* m = &mean_[i * dimension_];
-    const std::int64_t* w = &weight_[i * dimension_];
-    std::int64_t quadratic = 0;
-    for (int k = 0; k < d; ++k) {
-      const std::int64_t diff = xq[k] - m[k];
-      quadratic += diff * diff * w[k];
+  std::int32_t xq[kMaxFixedDimension];
+  for (int k = 0; k < dimension_; ++k) xq[k] = static_cast<std::int32_t>(quantise(x[k]));
+  const int states = static_cast<int>(log_normaliser_.size());
+  // The quadratic forms are formed in blocks on the stack: this runs every frame and allocates
+  // nothing once `out` is sized.
+  out.resize(static_cast<std::size_t>(states));
+  constexpr int kBlock = 64;
+  std::int64_t quadratic[kBlock];
+  for (int first = 0; first < states; first += kBlock) {
+    const int count = std::min(kBlock, states - first);
+    const std::size_t offset = static_cast<std::size_t>(first) * dimension_;
+    if (!narrow_weight_.empty()) {
+      quadratic_forms(xq, &mean_[offset], &narrow_weight_[offset], dimension_, count, quadratic);
+    } else {
+      portable::quadratic_forms(xq, &mean_[offset], &weight_[offset], dimension_, count, quadratic);
     }
-    const std::int64_t score = log_normaliser_[i] - (quadratic >> kShift);
-    out[i] = static_cast<std::int32_t>(
-        std::max<std::int64_t>(score, ScoreTraits<std::int32_t>::minus_infinity()));
+    for (int j = 0; j < count; ++j) {
+      const std::int64_t score = log_normaliser_[first + j] - (quadratic[j] >> kShift);
+      out[first + j] = static_cast<std::int32_t>(
+          std::max<std::int64_t>(score, ScoreTraits<std::int32_t>::minus_infinity()));
+    }
   }
 }
+
+namespace portable {
+
+void quadratic_forms(const std::int32_t* xq, const std::int32_t* means, const std::int64_t* weights,
+                     int dimension, int states, std::int64_t* quadratic) {
+  for (int i = 0; i < states; ++i) {
+    const std::int32_t* m = means + static_cast<std::size_t>(i) * dimension;
+    const std::int64_t* w = weights + static_cast<std::size_t>(i) * dimension;
+    std::int64_t sum = 0;
+    for (int k = 0; k < dimension; ++k) {
+      const std::int64_t diff = std::int64_t{xq[k]} - m[k];
+      sum += diff * diff * w[k];
+    }
+    quadratic[i] = sum;
+  }
+}
+
+}  // namespace portable
+
+#if !defined(__ARM_NEON)
+
+const char* quadratic_forms_variant() { return "portable"; }
+
+void quadratic_forms(const std::int32_t* xq, const std::int32_t* means,
+                     const std::uint32_t* weights, int dimension, int states,
+                     std::int64_t* quadratic) {
+  for (int i = 0; i < states; ++i) {
+    const std::int32_t* m = means + static_cast<std::size_t>(i) * dimension;
+    const std::uint32_t* w = weights + static_cast<std::size_t>(i) * dimension;
+    std::int64_t sum = 0;
+    for (int k = 0; k < dimension; ++k) {
+      const std::int64_t diff = std::int64_t{xq[k]} - m[k];
+      sum += diff * diff * std::int64_t{w[k]};
+    }
+    quadratic[i] = sum;
+  }
+}
+
+#endif
 
 }  // namespace handgrid::recognition

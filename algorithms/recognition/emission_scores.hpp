@@ -39,7 +39,28 @@ class FixedEmissionScores {
   int dimension_ = 0;
   std::vector<std::int32_t> mean_;    // states x dimension
   std::vector<std::int64_t> weight_;  // states x dimension
+  // weight_ again when every weight fits in 32 bits (any variance above 8e-6; training floors
+  // variances far above that), for quadratic_forms; empty otherwise.
+  std::vector<std::uint32_t> narrow_weight_;
   std::vector<std::int32_t> log_normaliser_;
 };
+
+// The per-state quadratic forms of the fixed-point scores: quadratic[i] is the sum over
+// k < dimension of (xq[k] - means[i * dimension + k])^2 * weights[i * dimension + k] in 64 bits,
+// for features and means within +-2^16 (as FixedEmissionScores clamps them). On AArch64 NEON
+// (emission_scores_neon.cpp), elsewhere the portable loop; both equal portable::quadratic_forms
+// while its products and sums stay within int64, as they do for trained variances.
+void quadratic_forms(const std::int32_t* xq, const std::int32_t* means,
+                     const std::uint32_t* weights, int dimension, int states,
+                     std::int64_t* quadratic);
+
+// The plain definition, with weights of any size.
+namespace portable {
+void quadratic_forms(const std::int32_t* xq, const std::int32_t* means, const std::int64_t* weights,
+                     int dimension, int states, std::int64_t* quadratic);
+}  // namespace portable
+
+// Which variant quadratic_forms runs in this build: "neon" or "portable".
+const char* quadratic_forms_variant();
 
 }  // namespace handgrid::recognition

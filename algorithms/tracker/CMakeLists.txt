@@ -28,5 +28,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(handgrid_tracker PRIVATE halved_skin_rows_ssse3.cpp)
   set_source_files_properties(halved_skin_rows_ssse3.cpp PROPERTIES COMPILE_OPTIONS -mssse3)
 endif()
+# NEON integral rows and skin fractions: every AArch64 core has NEON; other targets build the
+# portable definitions alone.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
+  target_sources(handgrid_tracker PRIVATE integer_kernels_neon.cpp)
+endif()
 target_link_libraries(handgrid_tracker PUBLIC handgrid_algorithms opencv_imgproc opencv_calib3d
                       Eigen3::Eigen)

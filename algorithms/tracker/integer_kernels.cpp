@@ -2,7 +2,9 @@
 // the tracker allocates nothing per frame pair.
 #include "algorithms/tracker/integer_kernels.hpp"
 
-#include <cstdint>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
 
 namespace handgrid::tracker {
 
@@ -28,5 +30,75 @@ void halve_bgr(const cv::Mat& bgr, cv::Mat& half) {
     }
   }
 }
+
+#if !defined(__x86_64__)
+void integral_u8(const cv::Mat& image, cv::Mat& integral) {
+  CV_Assert(image.type() == CV_8UC1);
+  integral.create(image.rows + 1, image.cols + 1, CV_32S);
+  CV_Assert(integral.isContinuous());
+  std::int32_t* first = integral.ptr<std::int32_t>(0);
+  std::fill(first, first + integral.cols, 0);
+  for (int y = 0; y < image.rows; ++y) {
+    integral_row(image.ptr<std::uint8_t>(y), image.cols, integral.ptr<std::int32_t>(y),
+                 integral.ptr<std::int32_t>(y + 1));
+  }
+}
+#else
+// OpenCV's own integer integral is vectorised for x86 (3-4x the portable rows on the development
+// machine) and allocation-free into a sized output.
+void integral_u8(const cv::Mat& image, cv::Mat& integral) {
+  CV_Assert(image.type() == CV_8UC1);
+  cv::integral(image, integral, CV_32S);
+  CV_Assert(integral.isContinuous());
+}
+#endif
+
+RectangleCorners rectangle_corners(int x0, int y0, int x1, int y1, int integral_cols) {
+  return {y0 * integral_cols + x0, y0 * integral_cols + x1, y1 * integral_cols + x0,
+          y1 * integral_cols + x1};
+}
+
+namespace portable {
+
+void integral_row(const std::uint8_t* pixels, int width, const std::int32_t* above,
+                  std::int32_t* out) {
+  // Unsigned, so that sums past 2^31 wrap as defined rather than overflow.
+  std::uint32_t running = 0;
+  out[0] = 0;
+  for (int x = 0; x < width; ++x) {
+    running += pixels[x];
+    out[x + 1] = static_cast<std::int32_t>(static_cast<std::uint32_t>(above[x + 1]) + running);
+  }
+}
+
+void skin_fractions_q16(const std::int32_t* integral, const RectangleCorners* corners,
+                        const std::uint64_t* reciprocals, int count, std::uint32_t* fractions_q16) {
+  const auto* at = reinterpret_cast<const std::uint32_t*>(integral);
+  for (int i = 0; i < count; ++i) {
+    const RectangleCorners& c = corners[i];
+    const std::uint32_t sum =
+        at[c.bottom_right] - at[c.top_right] - at[c.bottom_left] + at[c.top_left];
+    const std::uint64_t fraction = (std::uint64_t{sum} * reciprocals[i] + (1u << 23)) >> 24;
+    fractions_q16[i] = static_cast<std::uint32_t>(std::min<std::uint64_t>(fraction, 1u << 16));
+  }
+}
+
+}  // namespace portable
+
+#if !defined(__ARM_NEON)
+
+const char* integer_kernel_variant() { return "portable"; }
+
+void integral_row(const std::uint8_t* pixels, int width, const std::int32_t* above,
+                  std::int32_t* out) {
+  portable::integral_row(pixels, width, above, out);
+}
+
+void skin_fractions_q16(const std::int32_t* integral, const RectangleCorners* corners,
+                        const std::uint64_t* reciprocals, int count, std::uint32_t* fractions_q16) {
+  portable::skin_fractions_q16(integral, corners, reciprocals, count, fractions_q16);
+}
+
+#endif
 
 }  // namespace handgrid::tracker

@@ -3,6 +3,7 @@
 // OccupancyLikelihood within 2^-16 per camera factor.
 #pragma once
 
+#include "algorithms/tracker/integer_kernels.hpp"
 #include "algorithms/tracker/screen_rectangles.hpp"
 
 #include <opencv2/core.hpp>
@@ -28,15 +29,17 @@ class OccupancyLikelihoodQ16 {
   const std::vector<cv::Mat>& mask_integrals() const { return integrals_; }
 
  private:
-  // Per rectangle (camera-major), 2^40 / (255 * area): the skin fraction in Q16 is then
-  // (0/255-mask sum * reciprocal) >> 24, rounded, without a division per cell. Built on the first
-  // compute.
-  void build_reciprocals(const ScreenRectangles& rectangles);
+  // Per rectangle (camera-major), its corners in the integral image and 2^40 / (255 * area):
+  // the skin fraction in Q16 is then (0/255-mask sum * reciprocal) >> 24, rounded, without a
+  // division per cell. Built on the first compute with these rectangles.
+  void build_cell_tables(const ScreenRectangles& rectangles);
 
   int min_cameras_seeing_;
   std::vector<cv::Mat> integrals_;
-  const ScreenRectangles* reciprocals_of_ = nullptr;
+  const ScreenRectangles* tables_of_ = nullptr;
+  std::vector<RectangleCorners> corners_;
   std::vector<std::uint64_t> reciprocals_;
+  std::vector<std::uint32_t> fractions_q16_;  // camera-major, rewritten by every compute
 };
 
 }  // namespace handgrid::tracker
