@@ -23,6 +23,25 @@ uint16x8_t prefix_sums(uint16x8_t v) {
   return vaddq_u16(v, vextq_u16(zero, v, 4));
 }
 
+// Sixteen pixels of the row from x on: writes their integral values and returns the running sum
+// after them in every lane.
+inline uint32x4_t integral_step(const std::uint8_t* pixels, const std::uint32_t* above,
+                                std::uint32_t* out, uint32x4_t running) {
+  const uint8x16_t p = vld1q_u8(pixels);
+  const uint16x8_t low = prefix_sums(vmovl_u8(vget_low_u8(p)));
+  const uint16x8_t high = prefix_sums(vmovl_high_u8(p));
+  const uint32x4_t s0 = vaddw_u16(running, vget_low_u16(low));
+  const uint32x4_t s1 = vaddw_high_u16(running, low);
+  running = vdupq_laneq_u32(s1, 3);
+  const uint32x4_t s2 = vaddw_u16(running, vget_low_u16(high));
+  const uint32x4_t s3 = vaddw_high_u16(running, high);
+  vst1q_u32(out, vaddq_u32(vld1q_u32(above), s0));
+  vst1q_u32(out + 4, vaddq_u32(vld1q_u32(above + 4), s1));
+  vst1q_u32(out + 8, vaddq_u32(vld1q_u32(above + 8), s2));
+  vst1q_u32(out + 12, vaddq_u32(vld1q_u32(above + 12), s3));
+  return vdupq_laneq_u32(s3, 3);
+}
+
 }  // namespace
 
 void integral_row(const std::uint8_t* pixels, int width, const std::int32_t* above,
@@ -32,20 +51,13 @@ void integral_row(const std::uint8_t* pixels, int width, const std::int32_t* abo
   out[0] = 0;
   uint32x4_t running = vdupq_n_u32(0);
   int x = 0;
+  // Two steps per iteration: the loop's own instructions were a tenth of a step's.
+  for (; x + 32 <= width; x += 32) {
+    running = integral_step(pixels + x, above_u + x, out_u + x, running);
+    running = integral_step(pixels + x + 16, above_u + x + 16, out_u + x + 16, running);
+  }
   for (; x + 16 <= width; x += 16) {
-    const uint8x16_t p = vld1q_u8(pixels + x);
-    const uint16x8_t low = prefix_sums(vmovl_u8(vget_low_u8(p)));
-    const uint16x8_t high = prefix_sums(vmovl_high_u8(p));
-    const uint32x4_t s0 = vaddw_u16(running, vget_low_u16(low));
-    const uint32x4_t s1 = vaddw_high_u16(running, low);
-    running = vdupq_laneq_u32(s1, 3);
-    const uint32x4_t s2 = vaddw_u16(running, vget_low_u16(high));
-    const uint32x4_t s3 = vaddw_high_u16(running, high);
-    running = vdupq_laneq_u32(s3, 3);
-    vst1q_u32(out_u + x, vaddq_u32(vld1q_u32(above_u + x), s0));
-    vst1q_u32(out_u + x + 4, vaddq_u32(vld1q_u32(above_u + x + 4), s1));
-    vst1q_u32(out_u + x + 8, vaddq_u32(vld1q_u32(above_u + x + 8), s2));
-    vst1q_u32(out_u + x + 12, vaddq_u32(vld1q_u32(above_u + x + 12), s3));
+    running = integral_step(pixels + x, above_u + x, out_u + x, running);
   }
   std::uint32_t tail = vgetq_lane_u32(running, 0);
   for (; x < width; ++x) {
