@@ -7,26 +7,20 @@
 #include "formats/calibration_file.hpp"
 #include "simulator/render/calibration_views.hpp"
 #include "simulator/render/camera_rig.hpp"
+#include "tests/test_time_scale.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <cstdlib>
 #include <string>
 #include <thread>
 
 namespace handgrid::daemon {
 namespace {
 
-// The feeder's pace and the deadlines here are wall-clock times, multiplied by
-// HANDGRID_TEST_TIME_SCALE (1 when unset). The aarch64 test preset sets it: under qemu-aarch64
-// the board detection runs about a hundred times slower than natively, and a pose shown for 60 ms
-// passes before the capture has looked at it four times.
-std::chrono::milliseconds scaled(std::chrono::milliseconds native) {
-  const char* text = std::getenv("HANDGRID_TEST_TIME_SCALE");
-  const int scale = text ? std::atoi(text) : 1;
-  return native * (scale > 1 ? scale : 1);
-}
+// The feeder's pace and the deadlines are scaled under the emulator: there a pose shown for
+// 60 ms passed before the capture had looked at it four times.
+using test::scaled;
 
 // Publishes each camera's frames into the tap over and over, as the capture threads would.
 class TapFeeder {

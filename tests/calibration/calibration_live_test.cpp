@@ -5,6 +5,7 @@
 #include "daemon/console/calibrate_capture.hpp"
 #include "simulator/render/calibration_views.hpp"
 #include "simulator/render/camera_rig.hpp"
+#include "tests/test_time_scale.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -89,6 +90,7 @@ TEST(CalibrationLiveCapture, KeepsStillDistinctViewsAndStopsAtTheTarget) {
   LiveCaptureOptions options;
   options.target_views = 4;
   options.require_coverage = false;
+  options.timeout = test::scaled(options.timeout);  // 3 min; under the emulator the test took 100 s
   LiveIntrinsicCapture capture(camera, kBoard, options);
   EXPECT_EQ(run_to_end(capture), LiveCaptureEnd::enough_views);
   EXPECT_EQ(capture.kept_views(), 4);
@@ -115,6 +117,7 @@ TEST(CalibrationLiveCapture, AShrunkFirstFrameDoesNotSetTheImageSize) {
   LiveCaptureOptions options;
   options.target_views = 4;
   options.require_coverage = false;
+  options.timeout = test::scaled(options.timeout);  // 3 min; under the emulator the test took 100 s
   LiveIntrinsicCapture capture(camera, kBoard, options);
   EXPECT_EQ(run_to_end(capture), LiveCaptureEnd::enough_views);
   EXPECT_EQ(capture.kept_views(), 4);
