@@ -18,6 +18,7 @@ add_library(handgrid_tracker STATIC
   sub_cell_refinement.cpp
   hand_kalman.cpp
   hand_track.cpp
+  one_camera_search.cpp
   hand_tracker.cpp
   tracking_accuracy.cpp
   ${PROJECT_SOURCE_DIR}/algorithms/geometry/triangulation.cpp

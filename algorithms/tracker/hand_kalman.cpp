@@ -40,18 +40,29 @@ void HandKalman::predict(double dt_s) {
   p_ = f * p_ * f.transpose() + noise;
 }
 
-double HandKalman::gate_distance2(const cv::Vec3d& position_m) const {
+Matrix3 HandKalman::measurement_noise(const std::optional<RayUncertainty>& along_ray) const {
+  const double across = config_.measurement_sigma_m * config_.measurement_sigma_m;
+  Matrix3 r = across * Matrix3::Identity();
+  if (along_ray) {
+    const Vector3 d = to_eigen(along_ray->ray_m).normalized();
+    r += (along_ray->sigma_m * along_ray->sigma_m - across) * d * d.transpose();
+  }
+  return r;
+}
+
+double HandKalman::gate_distance2(const cv::Vec3d& position_m,
+                                  const std::optional<RayUncertainty>& along_ray) const {
   const Vector3 innovation = to_eigen(position_m) - x_.head<3>();
-  const Matrix3 s = p_.topLeftCorner<3, 3>() +
-                    config_.measurement_sigma_m * config_.measurement_sigma_m * Matrix3::Identity();
+  const Matrix3 s = p_.topLeftCorner<3, 3>() + measurement_noise(along_ray);
   return innovation.dot(s.ldlt().solve(innovation));
 }
 
-bool HandKalman::update(const cv::Vec3d& position_m) {
-  if (gate_distance2(position_m) > config_.gate_chi2) return false;
+bool HandKalman::update(const cv::Vec3d& position_m,
+                        const std::optional<RayUncertainty>& along_ray) {
+  if (gate_distance2(position_m, along_ray) > config_.gate_chi2) return false;
   const Vector3 innovation = to_eigen(position_m) - x_.head<3>();
-  const Matrix3 s = p_.topLeftCorner<3, 3>() +
-                    config_.measurement_sigma_m * config_.measurement_sigma_m * Matrix3::Identity();
+  const Matrix3 r = measurement_noise(along_ray);
+  const Matrix3 s = p_.topLeftCorner<3, 3>() + r;
   // H = [I 0], so H P is the top 3x6 block of P; K = P H^T S^-1 = (S^-1 H P)^T as S and P are
   // symmetric.
   const Eigen::Matrix<double, 6, 3> gain = s.ldlt().solve(p_.topRows<3>()).transpose();
@@ -60,8 +71,7 @@ bool HandKalman::update(const cv::Vec3d& position_m) {
   kh.leftCols<3>() = gain;
   const Covariance i_kh = Covariance::Identity() - kh;
   // Joseph form keeps P symmetric and positive definite.
-  const double r = config_.measurement_sigma_m * config_.measurement_sigma_m;
-  p_ = i_kh * p_ * i_kh.transpose() + r * gain * gain.transpose();
+  p_ = i_kh * p_ * i_kh.transpose() + gain * r * gain.transpose();
   return true;
 }
 

@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
+
 namespace handgrid::tracker {
 
 struct HandKalmanConfig {
@@ -14,6 +16,13 @@ struct HandKalmanConfig {
   // Squared Mahalanobis distance beyond which a measurement is an outlier (chi-square, 3 degrees
   // of freedom, 99.9 %).
   double gate_chi2 = 16.27;
+};
+
+// A measurement whose component along `ray_m` (a unit vector) is known only to `sigma_m`: one
+// camera fixes the line of sight to a hand, not how far along it the hand is.
+struct RayUncertainty {
+  cv::Vec3d ray_m{0, 0, 1};
+  double sigma_m = 0.1;
 };
 
 class HandKalman {
@@ -26,10 +35,13 @@ class HandKalman {
   // Starts at a measured position at rest, velocity uncertain.
   void initialise(const cv::Vec3d& position_m);
   void predict(double dt_s);
-  // Squared Mahalanobis distance of a measurement from the predicted position.
-  double gate_distance2(const cv::Vec3d& position_m) const;
+  // Squared Mahalanobis distance of a measurement from the predicted position; `along_ray`
+  // widens the measurement noise along one direction (measurement_sigma_m across it).
+  double gate_distance2(const cv::Vec3d& position_m,
+                        const std::optional<RayUncertainty>& along_ray = std::nullopt) const;
   // Applies the measurement unless it falls outside the gate; returns whether it was applied.
-  bool update(const cv::Vec3d& position_m);
+  bool update(const cv::Vec3d& position_m,
+              const std::optional<RayUncertainty>& along_ray = std::nullopt);
 
   cv::Vec3d position_m() const { return {x_(0), x_(1), x_(2)}; }
   cv::Vec3d velocity_m_s() const { return {x_(3), x_(4), x_(5)}; }
@@ -37,6 +49,8 @@ class HandKalman {
   const Covariance& covariance() const { return p_; }
 
  private:
+  Eigen::Matrix3d measurement_noise(const std::optional<RayUncertainty>& along_ray) const;
+
   HandKalmanConfig config_;
   State x_ = State::Zero();
   Covariance p_ = Covariance::Identity();

@@ -21,7 +21,7 @@ std::optional<cv::Vec3d> HandTrack::predicted_position_m(std::int64_t t_us) cons
 }
 
 void HandTrack::step(std::int64_t t_us, const std::optional<cv::Vec3d>& measurement_m,
-                     float quality) {
+                     float quality, const std::optional<RayUncertainty>& along_ray) {
   if (phase_ == Phase::idle) {
     if (measurement_m) start(t_us, *measurement_m, quality);
     return;
@@ -30,7 +30,7 @@ void HandTrack::step(std::int64_t t_us, const std::optional<cv::Vec3d>& measurem
   filter_.predict(std::max(0.0, seconds_between(filter_t_us_, t_us)));
   filter_t_us_ = std::max(filter_t_us_, t_us);
 
-  if (measurement_m && filter_.update(*measurement_m)) {
+  if (measurement_m && filter_.update(*measurement_m, along_ray)) {
     last_measurement_t_us_ = t_us;
     quality_ = quality;
     if (++detections_ >= config_.start_detections) phase_ = Phase::confirmed;

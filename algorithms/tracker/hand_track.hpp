@@ -29,8 +29,10 @@ class HandTrack {
   std::optional<cv::Vec3d> predicted_position_m(std::int64_t t_us) const;
 
   // Advances to t_us and applies the measurement (nullopt = hand not seen). `quality` in [0, 1]
-  // is how strongly the measurement was seen; it feeds the reported confidence.
-  void step(std::int64_t t_us, const std::optional<cv::Vec3d>& measurement_m, float quality);
+  // is how strongly the measurement was seen; it feeds the reported confidence. `along_ray`:
+  // the measurement came from one camera and says little along its line of sight.
+  void step(std::int64_t t_us, const std::optional<cv::Vec3d>& measurement_m, float quality,
+            const std::optional<RayUncertainty>& along_ray = std::nullopt);
 
   Phase phase() const { return phase_; }
   bool confirmed() const { return phase_ == Phase::confirmed; }

@@ -13,16 +13,6 @@
 namespace handgrid::tracker {
 namespace {
 
-HandEstimate estimate_of(const HandTrack& track, const TrackerConfig& config) {
-  HandEstimate out;
-  if (!track.confirmed()) return out;
-  out.valid = true;
-  out.position_m = track.position_m() + config.palm_offset_m;
-  out.velocity_m_s = track.velocity_m_s();
-  out.confidence = track.confidence();
-  return out;
-}
-
 std::optional<cv::Vec3d> measured(const HandObservation& observation) {
   if (!observation.present) return std::nullopt;
   return observation.position_m;
@@ -40,12 +30,14 @@ HandTracker::HandTracker(const RigCalibration& rig, const TrackerConfig& config,
       candidates_(config_.grid, config_.split),
       refinement_(rig, config_.grid, config_.scale_level, config_.min_cameras_seeing,
                   config_.refinement),
+      one_camera_search_(rig, config_.grid.hand_cube_m, config_.scale_level, config_.one_camera),
       left_(config_.grid, config_.track),
       right_(config_.grid, config_.track),
       scaled_(rig.cameras.size()),
       hsv_(rig.cameras.size()),
       masks_(rig.cameras.size()),
       bgr_(rig.cameras.size()),
+      frame_masks_(rig.cameras.size()),
       halvings_(rig.cameras.size(),
                 std::vector<cv::Mat>(static_cast<std::size_t>(std::max(0, config_.scale_level)))) {
   if (rig.cameras.empty()) throw std::invalid_argument("hand tracker: the rig has no cameras");
@@ -170,8 +162,14 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
                                 " formats for " + std::to_string(images.size()) + " images");
   }
   const cv::Size calibrated(rig_.image_width, rig_.image_height);
+  int present = 0;
   for (std::size_t c = 0; c < images.size(); ++c) {
     const cv::Mat& image = images[c];
+    if (image.empty()) {
+      frame_masks_[c].release();
+      continue;
+    }
+    ++present;
     const ImageFormat format = formats[formats.size() == 1 ? 0 : c];
     int shrunk = 0;
     while (shrunk <= config_.scale_level &&
@@ -186,15 +184,27 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
           std::to_string(config_.scale_level));
     }
     segment(image, format, config_.scale_level - shrunk, c);
+    frame_masks_[c] = masks_[c];
   }
+  if (present == 0) throw std::invalid_argument("hand tracker: no camera in the frame set");
   if (skin_lookup_) {
-    occupancy_q16_.compute(rectangles_, masks_, likelihood_q16_);
+    occupancy_q16_.compute(rectangles_, frame_masks_, likelihood_q16_);
     likelihood_.resize(likelihood_q16_.size());
     for (std::size_t cell = 0; cell < likelihood_q16_.size(); ++cell) {
       likelihood_[cell] = static_cast<float>(likelihood_q16_[cell]) / kOneQ16;
     }
   } else {
-    occupancy_.compute(rectangles_, masks_, likelihood_);
+    occupancy_.compute(rectangles_, frame_masks_, likelihood_);
+  }
+  const int needed = std::min(config_.min_cameras_seeing, static_cast<int>(rig_.cameras.size()));
+  one_camera_ = present < needed;
+  if (one_camera_) {
+    const auto camera =
+        static_cast<std::size_t>(std::find_if(frame_masks_.begin(), frame_masks_.end(),
+                                              [](const cv::Mat& m) { return !m.empty(); }) -
+                                 frame_masks_.begin());
+    step_one_camera(camera, t_us);
+    return {estimate_of(0, left_, t_us), estimate_of(1, right_, t_us)};
   }
 
   const HandSeeds seeds{left_.predicted_position_m(t_us), right_.predicted_position_m(t_us)};
@@ -211,7 +221,61 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
   suppress_duplicate_start(observations_.right, right_, seeds.left_m);
   left_.step(t_us, measured(observations_.left), observations_.left.peak_likelihood);
   right_.step(t_us, measured(observations_.right), observations_.right.peak_likelihood);
-  return {estimate_of(left_, config_), estimate_of(right_, config_)};
+  for (int hand = 0; hand < 2; ++hand) {
+    const HandTrack& track = hand == 0 ? left_ : right_;
+    if (track.confirmed()) {
+      depth_anchor_m_[hand] = track.position_m();
+      depth_anchor_t_us_[hand] = t_us;
+    } else {
+      depth_anchor_m_[hand].reset();
+    }
+  }
+  return {estimate_of(0, left_, t_us), estimate_of(1, right_, t_us)};
+}
+
+void HandTracker::step_one_camera(std::size_t camera, std::int64_t t_us) {
+  // No grid candidates: the one camera's likelihood is smeared along its lines of sight, and a
+  // hand first seen now has no depth to hold, so no track starts.
+  observations_ = {};
+  HandObservation* observed[2] = {&observations_.left, &observations_.right};
+  HandTrack* tracks[2] = {&left_, &right_};
+  for (int hand = 0; hand < 2; ++hand) {
+    HandTrack& track = *tracks[hand];
+    const auto prediction_m = track.predicted_position_m(t_us);
+    if (!track.confirmed() || !prediction_m || !depth_anchor_m_[hand]) {
+      track.step(t_us, std::nullopt, 0.f);
+      continue;
+    }
+    const double depth_m = to_camera(rig_.cameras[camera], *depth_anchor_m_[hand])[2];
+    const OneCameraFix fix = one_camera_search_.search(
+        camera, *prediction_m, depth_m, mask_integrals()[camera], config_.cell_prior);
+    if (!fix.found) {
+      track.step(t_us, std::nullopt, 0.f);
+      continue;
+    }
+    observed[hand]->present = true;
+    observed[hand]->position_m = fix.position_m;
+    observed[hand]->peak_likelihood = fix.likelihood;
+    const double held_s = static_cast<double>(t_us - depth_anchor_t_us_[hand]) * 1e-6;
+    track.step(t_us, fix.position_m, fix.likelihood,
+               RayUncertainty{fix.ray_m, one_camera_search_.depth_sigma_m(held_s)});
+  }
+}
+
+HandEstimate HandTracker::estimate_of(int hand, const HandTrack& track, std::int64_t t_us) const {
+  HandEstimate out;
+  if (!track.confirmed()) return out;
+  out.valid = true;
+  out.position_m = track.position_m() + config_.palm_offset_m;
+  out.velocity_m_s = track.velocity_m_s();
+  out.confidence = track.confidence();
+  out.one_camera = one_camera_;
+  out.position_sigma_m = config_.track.kalman.measurement_sigma_m;
+  if (one_camera_) {
+    const double held_s = static_cast<double>(t_us - depth_anchor_t_us_[hand]) * 1e-6;
+    out.position_sigma_m = one_camera_search_.depth_sigma_m(held_s);
+  }
+  return out;
 }
 
 }  // namespace handgrid::tracker

@@ -10,6 +10,7 @@
 #include "algorithms/tracker/image_format.hpp"
 #include "algorithms/tracker/occupancy_likelihood.hpp"
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
+#include "algorithms/tracker/one_camera_search.hpp"
 #include "algorithms/tracker/screen_rectangles.hpp"
 #include "algorithms/tracker/skin_lookup.hpp"
 #include "algorithms/tracker/skin_model.hpp"
@@ -39,6 +40,8 @@ struct TrackerConfig {
   HandSplitConfig split;
   SubCellRefinementConfig refinement;
   HandTrackConfig track;
+  // Frame sets with fewer cameras than min_cameras_seeing (one camera lost): see HandTracker.
+  OneCameraConfig one_camera;
   // Added to every reported position: from where the cube fits the skin to the palm centre. The
   // visible skin of a hand extends back along the wrist towards the worker, so the fit sits
   // nearer the worker and lower than the palm; measured on training recordings (docs/accuracy.md).
@@ -60,6 +63,11 @@ struct HandEstimate {
   cv::Vec3d position_m{};
   cv::Vec3d velocity_m_s{};
   float confidence = 0.f;
+  // Tracked from one camera: the distance along its line of sight is held, not measured.
+  bool one_camera = false;
+  // Standard deviation of the position along its least certain direction: the Kalman
+  // measurement noise with two cameras, the held depth's uncertainty with one.
+  double position_sigma_m = 0;
 };
 
 struct TrackedHands {
@@ -78,6 +86,11 @@ class HandTracker {
   // The same with one format per camera (one camera may have fallen back to MJPEG). Any image may
   // arrive already shrunk by 2^k for k up to the scale level (scaled_size of the calibrated
   // size): the tracker then skips k halvings, so a camera that shrinks while decoding saves them.
+  // An empty image is a camera absent from this frame set (lost); at least one must be there.
+  // With fewer cameras than min_cameras_seeing the tracks already confirmed go on from the
+  // cameras present: the first present camera's skin is searched on the plane at the hand's
+  // last depth seen by enough cameras, the Kalman filter takes that fix as uncertain along the
+  // line of sight, no new track starts, and the estimates say one_camera.
   TrackedHands update(const std::vector<cv::Mat>& images, std::span<const ImageFormat> formats,
                       std::int64_t t_us);
 
@@ -101,6 +114,9 @@ class HandTracker {
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);
+  // The tracks' step from a frame set with too few cameras to fix depth; `camera` is present.
+  void step_one_camera(std::size_t camera, std::int64_t t_us);
+  HandEstimate estimate_of(int hand, const HandTrack& track, std::int64_t t_us) const;
 
   RigCalibration rig_;
   TrackerConfig config_;
@@ -112,9 +128,17 @@ class HandTracker {
   std::optional<HalvedSkinLookup> halved_skin_lookup_;  // fixed point only
   HandCandidates candidates_;
   SubCellRefinement refinement_;
+  OneCameraSearch one_camera_search_;
   HandTrack left_, right_;
+  // Per hand (left, right), its last position tracked by enough cameras and when: the depth
+  // a one-camera frame set holds.
+  std::optional<cv::Vec3d> depth_anchor_m_[2];
+  std::int64_t depth_anchor_t_us_[2] = {0, 0};
+  bool one_camera_ = false;  // the last frame set had too few cameras
 
   std::vector<cv::Mat> scaled_, hsv_, masks_, bgr_;
+  // The masks of this frame set: masks_ of the cameras present, empty for the absent ones.
+  std::vector<cv::Mat> frame_masks_;
   std::vector<std::vector<cv::Mat>> halvings_;  // per camera, the integer scale-space levels
   std::vector<float> likelihood_;
   std::vector<LikelihoodQ16> likelihood_q16_;

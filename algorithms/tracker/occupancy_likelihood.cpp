@@ -21,6 +21,8 @@ void compute_mask_integrals(const ScreenRectangles& rectangles, const std::vecto
   }
   integrals.resize(masks.size());
   for (std::size_t c = 0; c < masks.size(); ++c) {
+    // An absent camera's integral keeps its buffer for when the camera is back.
+    if (masks[c].empty()) continue;
     if (masks[c].type() != CV_8UC1 || masks[c].size() != rectangles.image_size_px()) {
       throw std::invalid_argument(
           "occupancy likelihood: mask size or type does not match the "
@@ -28,6 +30,11 @@ void compute_mask_integrals(const ScreenRectangles& rectangles, const std::vecto
     }
     cv::integral(masks[c], integrals[c], CV_32S);
   }
+}
+
+int present_camera_count(const std::vector<cv::Mat>& masks) {
+  return static_cast<int>(
+      std::count_if(masks.begin(), masks.end(), [](const cv::Mat& m) { return !m.empty(); }));
 }
 
 OccupancyLikelihood::OccupancyLikelihood(int min_cameras_seeing)
@@ -40,12 +47,13 @@ void OccupancyLikelihood::compute(const ScreenRectangles& rectangles,
                                   std::vector<float>& likelihood) {
   const int cameras = rectangles.camera_count();
   compute_mask_integrals(rectangles, masks, integrals_);
-  const int needed = std::min(min_cameras_seeing_, cameras);
+  const int needed = std::min(min_cameras_seeing_, present_camera_count(masks));
   likelihood.resize(static_cast<std::size_t>(rectangles.cell_count()));
   for (int cell = 0; cell < rectangles.cell_count(); ++cell) {
     float product = 1.f;
     int seeing = 0;
     for (int c = 0; c < cameras; ++c) {
+      if (masks[static_cast<std::size_t>(c)].empty()) continue;
       const ScreenRectangle& r = rectangles.at(c, cell);
       if (!r.visible()) continue;
       ++seeing;

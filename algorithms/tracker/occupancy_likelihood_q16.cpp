@@ -39,12 +39,13 @@ void OccupancyLikelihoodQ16::compute(const ScreenRectangles& rectangles,
   const int cameras = rectangles.camera_count();
   compute_mask_integrals(rectangles, masks, integrals_);
   if (reciprocals_of_ != &rectangles) build_reciprocals(rectangles);
-  const int needed = std::min(min_cameras_seeing_, cameras);
+  const int needed = std::min(min_cameras_seeing_, present_camera_count(masks));
   likelihood_q16.resize(static_cast<std::size_t>(rectangles.cell_count()));
   for (int cell = 0; cell < rectangles.cell_count(); ++cell) {
     std::uint64_t product = kOneQ16;
     int seeing = 0;
     for (int c = 0; c < cameras; ++c) {
+      if (masks[static_cast<std::size_t>(c)].empty()) continue;
       const ScreenRectangle& r = rectangles.at(c, cell);
       if (!r.visible()) continue;
       ++seeing;

@@ -20,7 +20,8 @@ class OccupancyLikelihoodQ16 {
   // Same rule as OccupancyLikelihood for cells seen by fewer than min_cameras_seeing cameras.
   explicit OccupancyLikelihoodQ16(int min_cameras_seeing = 2);
 
-  // `masks`: one CV_8U 0/255 mask per camera at the rectangles' scale level. Buffers are reused.
+  // `masks`: one CV_8U 0/255 mask per camera at the rectangles' scale level, empty for a camera
+  // absent from this frame set (as OccupancyLikelihood). Buffers are reused.
   void compute(const ScreenRectangles& rectangles, const std::vector<cv::Mat>& masks,
                std::vector<LikelihoodQ16>& likelihood_q16);
 

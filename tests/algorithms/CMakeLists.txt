@@ -15,6 +15,7 @@ handgrid_add_test(handgrid_tracker_tests
     tracker_candidate_ties_test.cpp
     tracker_fixed_point_test.cpp
     tracker_halved_skin_test.cpp
+    tracker_one_camera_test.cpp
   LIBS handgrid_tracker opencv_imgcodecs
 )
 
