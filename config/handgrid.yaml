@@ -14,6 +14,10 @@ cameras:
   backend: replay
   # Two frames form a pair when their capture times differ by at most this many microseconds.
   pairing_tolerance_us: 8333
+  # A camera with no frame for this many milliseconds (or whose device fails) is lost: the
+  # other camera tracks alone, positions flagged one-camera, health degraded, until the lost
+  # camera's frames pair again. Keep it below health.stall_timeout_ms.
+  lost_after_ms: 250
   replay:
     # Recording folder, relative to this file. Empty: the simulated recording installed with
     # handgrid in share/handgrid/recordings/sim-default.
@@ -25,6 +29,12 @@ cameras:
     # Diagnostic: stop delivering after this many frames per camera, as a hung camera driver
     # would, to see the stall fault, the lights and the systemd watchdog act. 0 = never.
     hold_after_frames: 0
+    # Diagnostic: which camera holds (all, cam0 or cam1); one camera holding shows the
+    # one-camera tracking and the degraded state.
+    hold_camera: all
+    # Diagnostic: milliseconds a hold lasts before the camera delivers again, as a replugged
+    # one would. 0 = it holds for good.
+    hold_for_ms: 0
   # The two USB cameras (backend: v4l2), cam0 and cam1 in the calibration's order. `handgrid
   # cams` lists what each camera offers.
   v4l2:

@@ -120,6 +120,20 @@ CameraSetup v4l2_setup(const DaemonConfig& config) {
   return setup;
 }
 
+// ", cam1 holding after 90 frames (cameras.replay.hold_after_frames) for 1500 ms", or nothing.
+std::string hold_description(const DaemonConfig& config) {
+  if (config.replay_hold_after_frames == 0) return {};
+  std::string text = ", ";
+  if (config.replay_hold_camera >= 0)
+    text += "cam" + std::to_string(config.replay_hold_camera) + " ";
+  text += "holding after " + std::to_string(config.replay_hold_after_frames) +
+          " frames (cameras.replay.hold_after_frames)";
+  if (config.replay_hold_for_us > 0) {
+    text += " for " + std::to_string(config.replay_hold_for_us / 1000) + " ms";
+  }
+  return text;
+}
+
 CameraSetup replay_setup(const DaemonConfig& config) {
   const std::filesystem::path recording_dir = config.replay_recording.empty()
                                                   ? share_dir() / "recordings" / "sim-default"
@@ -132,20 +146,18 @@ CameraSetup replay_setup(const DaemonConfig& config) {
     std::unique_ptr<drivers::Camera> camera = std::make_unique<drivers::ReplayCamera>(
         recording, i,
         drivers::ReplayOptions{config.replay_loop, config.replay_recorded_speed, true}, clock);
-    if (config.replay_hold_after_frames > 0) {
-      camera = std::make_unique<HoldingCamera>(std::move(camera), config.replay_hold_after_frames);
+    if (config.replay_hold_after_frames > 0 &&
+        (config.replay_hold_camera < 0 || config.replay_hold_camera == static_cast<int>(i))) {
+      camera =
+          std::make_unique<HoldingCamera>(std::move(camera), config.replay_hold_after_frames,
+                                          std::chrono::microseconds(config.replay_hold_for_us));
     }
     cameras.push_back(std::move(camera));
   }
   std::ostringstream description;
   description << "replay of " << recording_dir.string() << " (" << recording->frames().size()
               << " frame pairs at " << recording->info().fps << " fps"
-              << (config.replay_loop ? ", looping" : "")
-              << (config.replay_hold_after_frames > 0
-                      ? ", holding after " + std::to_string(config.replay_hold_after_frames) +
-                            " frames (cameras.replay.hold_after_frames)"
-                      : std::string())
-              << ")";
+              << (config.replay_loop ? ", looping" : "") << hold_description(config) << ")";
   return {std::move(cameras), recording->calibration(), description.str(), recording->info().fps};
 }
 
@@ -156,6 +168,7 @@ RunningPipeline make_pipeline(const DaemonConfig& config, const PipelineOptions&
       config.camera_backend == CameraBackend::v4l2 ? v4l2_setup(config) : replay_setup(config);
   PipelineOptions pipeline_options = options;
   pipeline_options.pairing_tolerance_us = config.pairing_tolerance_us;
+  pipeline_options.camera_lost_after_us = config.camera_lost_after_us;
 
   std::ostringstream description;
   description << cameras.description << ", config "

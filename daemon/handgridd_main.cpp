@@ -109,7 +109,7 @@ int run(const std::vector<std::string>& args) {
             << "handgridd: tracking; Ctrl-C stops, SIGHUP reloads the configuration" << std::endl;
   d::TrackingPipeline& tracking = *pipeline.pipeline;
   d::OutputsRunner outputs(config, pipeline.recognising,
-                           [&tracking] { return tracking.camera_health(); });
+                           [&tracking] { return tracking.camera_reports(); });
   // The live keys, as the started configuration and every accepted reload set them.
   std::atomic<double> print_hz{config.hand_positions_hz};
   d::LiveConfig live(

@@ -239,6 +239,42 @@ const std::vector<KeySpec>& declared_keys() {
        [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
          c.replay_hold_after_frames = n.as<std::uint64_t>();
        }},
+      {"cameras.replay.hold_camera",
+       KeyType::choice,
+       "all",
+       0,
+       0,
+       {"all", "cam0", "cam1"},
+       "Diagnostic: which camera hold_after_frames holds. One camera holding checks the "
+       "one-camera tracking, the degraded state and its lights on site.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         const std::string camera = n.as<std::string>();
+         c.replay_hold_camera = camera == "all" ? -1 : camera == "cam0" ? 0 : 1;
+       }},
+      {"cameras.replay.hold_for_ms",
+       KeyType::integer,
+       "0",
+       0,
+       3.6e6,
+       {},
+       "Diagnostic: how long a held camera holds before it delivers again, as a replugged "
+       "camera would (the frames of the hold are skipped). 0: it holds for good.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.replay_hold_for_us = n.as<std::int64_t>() * 1000;
+       }},
+      {"cameras.lost_after_ms",
+       KeyType::integer,
+       "250",
+       20,
+       10000,
+       {},
+       "A camera that delivers no frame for this long counts as lost (as does one whose device "
+       "fails or vanishes): tracking goes on with the other camera alone, flagged one-camera, "
+       "and the health is degraded until the lost camera's frames pair again. Keep it below "
+       "health.stall_timeout_ms.",
+       [](DaemonConfig& c, const YAML::Node& n, const std::filesystem::path&) {
+         c.camera_lost_after_us = n.as<std::int64_t>() * 1000;
+       }},
       {"cameras.pairing_tolerance_us",
        KeyType::integer,
        "8333",

@@ -55,7 +55,10 @@ struct DaemonConfig {
   std::filesystem::path replay_recording;  // empty: the embedded simulated recording
   bool replay_loop = true;
   bool replay_recorded_speed = true;
-  std::uint64_t replay_hold_after_frames = 0;  // diagnostic: stop delivering after this many
+  std::uint64_t replay_hold_after_frames = 0;   // diagnostic: stop delivering after this many
+  int replay_hold_camera = -1;                  // the camera that holds; -1: all of them
+  std::int64_t replay_hold_for_us = 0;          // then deliver again; 0: hold for good
+  std::int64_t camera_lost_after_us = 250'000;  // no frame for this long: the camera is lost
   std::int64_t pairing_tolerance_us = 8333;
   // V4L2 back end: cam0 and cam1 in the calibration's camera order.
   std::array<drivers::V4l2CameraConfig, 2> v4l2_cameras = default_v4l2_cameras();

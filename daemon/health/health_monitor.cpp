@@ -13,6 +13,23 @@ void add_reason(std::string& reason, const std::string& part) {
   reason += part;
 }
 
+// "camera cam1 (/dev/handgrid-cam1) lost: tracking on cam0 only".
+std::string lost_cameras_text(const std::vector<CameraCondition>& cameras) {
+  std::string lost, remaining;
+  int remaining_count = 0;
+  for (const CameraCondition& camera : cameras) {
+    if (!camera.delivering) {
+      lost += (lost.empty() ? "" : ", ") + camera.label;
+      continue;
+    }
+    // The short name: the label up to its device in parentheses.
+    remaining += (remaining.empty() ? "" : ", ") + camera.label.substr(0, camera.label.find(" ("));
+    ++remaining_count;
+  }
+  return "camera " + lost + " lost: tracking on " + remaining +
+         (remaining_count == 1 ? " only" : "");
+}
+
 }  // namespace
 
 HealthMonitor::HealthMonitor(HealthTimeouts timeouts, std::int64_t start_us)
@@ -31,9 +48,11 @@ HealthReport HealthMonitor::evaluate(const HealthInputs& in) {
   if (in.cameras_streaming == 0 && !in_boot_grace) {
     add_reason(fault_reason, "no camera delivers frames");
   } else if (in.cameras_streaming < in.cameras_configured && !in_boot_grace) {
-    add_reason(degraded_reason, std::to_string(in.cameras_configured - in.cameras_streaming) +
-                                    " of " + std::to_string(in.cameras_configured) +
-                                    " cameras not delivering");
+    add_reason(degraded_reason, in.cameras.empty()
+                                    ? std::to_string(in.cameras_configured - in.cameras_streaming) +
+                                          " of " + std::to_string(in.cameras_configured) +
+                                          " cameras not delivering"
+                                    : lost_cameras_text(in.cameras));
   }
 
   if (in.tracking_enabled && !in_boot_grace &&

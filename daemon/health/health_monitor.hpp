@@ -8,14 +8,24 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace handgrid::daemon {
+
+// One camera as the reason names it: "cam1 (/dev/handgrid-cam1)".
+struct CameraCondition {
+  std::string label;
+  bool delivering = true;
+};
 
 struct HealthInputs {
   std::int64_t now_us = 0;  // monotonic
   int cameras_configured = 2;
-  int cameras_streaming = 0;      // delivering frames now
-  int cameras_lost = 0;           // vanished or stalled, being reopened
+  int cameras_streaming = 0;  // delivering frames now
+  int cameras_lost = 0;       // vanished or stalled, being reopened
+  // Each camera, in calibration order, when known: a camera not delivering is then named in the
+  // reason with the cameras tracking on without it; otherwise only counted.
+  std::vector<CameraCondition> cameras;
   bool cameras_dropping = false;  // frames dropped or left unpaired since the last evaluation
   // Capture time of the last tracked frame pair on the monotonic clock; 0 before the first.
   std::int64_t last_pair_us = 0;

@@ -8,6 +8,7 @@ void copy_hand(const HandSnapshot& from, std::uint64_t steps_at_reset, bool trac
                drivers::HandState& to) {
   // A disabled tracker reports no hands, so a robot cannot act on stale positions.
   to.valid = tracking_enabled && from.valid;
+  to.one_camera = to.valid && from.one_camera;
   for (int axis = 0; axis < 3; ++axis) {
     to.position_m[axis] = from.position_m[axis];
     to.velocity_m_s[axis] = from.velocity_m_s[axis];

@@ -211,12 +211,15 @@ void OutputsRunner::step(std::int64_t now) {
     const auto cameras = cameras_();
     in.cameras_configured = static_cast<int>(cameras.size());
     in.cameras_streaming = 0;
-    for (const auto& camera : cameras) {
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+      const drivers::CameraHealth& camera = cameras[i].health;
       if (delivering(camera.state)) ++in.cameras_streaming;
       if (camera.state == drivers::CameraState::lost ||
           camera.state == drivers::CameraState::reopening) {
         ++in.cameras_lost;
       }
+      in.cameras.push_back(
+          {"cam" + std::to_string(i) + " (" + cameras[i].name + ")", delivering(camera.state)});
     }
   } else {
     in.cameras_streaming = in.cameras_configured;

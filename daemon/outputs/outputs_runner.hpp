@@ -6,6 +6,7 @@
 #pragma once
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/console/cams_command.hpp"
 #include "daemon/health/health_monitor.hpp"
 #include "daemon/outputs/appliance_state_builder.hpp"
 #include "daemon/outputs/command_queue.hpp"
@@ -28,8 +29,9 @@
 
 namespace handgrid::daemon {
 
-// Each camera's health, asked for at the runner's rate (TrackingPipeline::camera_health).
-using CameraHealthSource = std::function<std::vector<drivers::CameraHealth>()>;
+// Each camera's name and health, asked for at the runner's rate
+// (TrackingPipeline::camera_reports).
+using CameraHealthSource = std::function<std::vector<CameraReport>()>;
 
 // The health state machine's timeouts from the configuration (health.*, the Modbus heartbeat).
 HealthTimeouts health_timeouts(const DaemonConfig& config);

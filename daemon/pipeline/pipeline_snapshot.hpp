@@ -20,6 +20,8 @@ struct HandRecognition {
 
 struct HandSnapshot {
   bool valid = false;
+  bool one_camera = false;      // tracked from one camera: depth held, not measured
+  double position_sigma_m = 0;  // the tracker's uncertainty along its least certain direction
   double position_m[3] = {0, 0, 0};
   double velocity_m_s[3] = {0, 0, 0};
   HandRecognition recognition;
@@ -36,13 +38,16 @@ struct GridTopView {
   std::uint8_t level[kMaxRows][kMaxColumns] = {};
 };
 
+// Every frame set tracked counts: a pair, or one camera's frame while the other is lost.
 struct PipelineSnapshot {
-  std::uint64_t pairs_processed = 0;  // 0 until the first pair has been tracked
-  std::int64_t t_us = 0;              // capture time of the last pair
-  double fps = 0;                     // frame pairs per second, smoothed
-  double track_us = 0;                // tracker time per pair, smoothed
-  double recognise_us = 0;            // recogniser time per pair, smoothed
-  double loop_us = 0;                 // the whole loop per pair (tracker, recogniser, hand-offs)
+  std::uint64_t pairs_processed = 0;     // 0 until the first frame set has been tracked
+  std::int64_t t_us = 0;                 // capture time of the last frame set
+  int cameras_in_set = 0;                // cameras in the last frame set: 2, or 1 with one lost
+  std::uint64_t single_camera_sets = 0;  // frame sets tracked from one camera, since start
+  double fps = 0;                        // frame pairs per second, smoothed
+  double track_us = 0;                   // tracker time per pair, smoothed
+  double recognise_us = 0;               // recogniser time per pair, smoothed
+  double loop_us = 0;                    // the whole loop per pair (tracker, recogniser, hand-offs)
   HandSnapshot left;
   HandSnapshot right;
   std::uint64_t capture_dropped = 0;

@@ -20,6 +20,9 @@ constexpr std::size_t kFramesInFlight = 2;
 constexpr std::size_t kPairerDepth = 4;
 constexpr std::size_t kRecycledFrames = 1 + kFramesInFlight + kPairerDepth + 1;
 constexpr auto kPollTimeout = std::chrono::milliseconds(100);
+// Opening a USB camera and its first frame take a moment: until a camera's first frame, the
+// loop waits this long from the start before it counts the camera as lost.
+constexpr std::int64_t kFirstFrameGraceUs = 2'000'000;
 
 void take_decisions(const recognition::OnlineDecoding& decoded, HandRecognition& out) {
   if (!decoded.frames.empty()) {
@@ -37,6 +40,8 @@ void take_decisions(const recognition::OnlineDecoding& decoded, HandRecognition&
 
 void copy_hand(const tracker::HandEstimate& hand, HandSnapshot& out) {
   out.valid = hand.valid;
+  out.one_camera = hand.one_camera;
+  out.position_sigma_m = hand.position_sigma_m;
   for (int i = 0; i < 3; ++i) {
     out.position_m[i] = hand.position_m[i];
     out.velocity_m_s[i] = hand.velocity_m_s[i];
@@ -53,6 +58,12 @@ tracker::ImageFormat tracker_format(drivers::PixelFormat format) {
       return tracker::ImageFormat::i420;
   }
   return tracker::ImageFormat::bgr;
+}
+
+std::int64_t steady_now_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -83,12 +94,17 @@ TrackingPipeline::TrackingPipeline(std::vector<std::unique_ptr<drivers::Camera>>
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     queues_.push_back(std::make_unique<FrameQueue<QueuedFrame>>(kFramesInFlight));
     recycled_.push_back(std::make_unique<FrameQueue<drivers::CameraFrame>>(kRecycledFrames));
+    watches_.push_back(std::make_unique<CameraWatch>());
   }
+  images_.resize(cameras_.size());
+  formats_.resize(cameras_.size());
 }
 
 TrackingPipeline::~TrackingPipeline() { stop(); }
 
 void TrackingPipeline::start() {
+  // A camera that never delivers counts as lost once the timeout has passed from here.
+  for (auto& watch : watches_) watch->last_frame_us = steady_now_us();
   for (auto& camera : cameras_) camera->start();
   tracking_thread_ = std::thread([this] { tracking_loop(); });
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
@@ -107,15 +123,35 @@ void TrackingPipeline::stop() {
   for (auto& camera : cameras_) camera->stop();
 }
 
+drivers::CameraHealth TrackingPipeline::watched_health(std::size_t camera) const {
+  drivers::CameraHealth health = cameras_[camera]->health();
+  const CameraWatch& watch = *watches_[camera];
+  if (!watch.lost || health.state == drivers::CameraState::lost ||
+      health.state == drivers::CameraState::reopening) {
+    return health;
+  }
+  // The back end still says it streams (a hung driver does), but the loop has had nothing
+  // from it in time, or has not yet paired what it delivers again.
+  health.state = drivers::CameraState::lost;
+  const std::int64_t silent_ms = (steady_now_us() - watch.last_frame_us) / 1000;
+  health.detail = silent_ms * 1000 > options_.camera_lost_after_us
+                      ? "no frame for " + std::to_string(silent_ms) +
+                            " ms; tracking goes on with the other camera"
+                      : "delivering again; back once its frames pair";
+  return health;
+}
+
 std::vector<drivers::CameraHealth> TrackingPipeline::camera_health() const {
   std::vector<drivers::CameraHealth> health;
-  for (const auto& camera : cameras_) health.push_back(camera->health());
+  for (std::size_t i = 0; i < cameras_.size(); ++i) health.push_back(watched_health(i));
   return health;
 }
 
 std::vector<CameraReport> TrackingPipeline::camera_reports() const {
   std::vector<CameraReport> reports;
-  for (const auto& camera : cameras_) reports.push_back({camera->name(), camera->health()});
+  for (std::size_t i = 0; i < cameras_.size(); ++i) {
+    reports.push_back({cameras_[i]->name(), watched_health(i)});
+  }
   return reports;
 }
 
@@ -147,6 +183,9 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
     }
     const auto status = camera.next(frame, kPollTimeout);
     if (status == drivers::CaptureStatus::frame) {
+      watches_[camera_index]->last_frame_us = steady_now_us();
+      watches_[camera_index]->delivered = true;
+      watches_[camera_index]->reported_lost = false;
       if (lost) {
         std::cerr << "handgridd: camera " << camera.name() << " is back: " << camera.health().detail
                   << std::endl;
@@ -171,8 +210,9 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
       queues_[camera_index]->push({{}, true}, WhenFull::wait);
       return;
     } else if (status == drivers::CaptureStatus::lost) {
-      // The daemon keeps running on a lost camera: its partner's frames find no pairs until it
-      // is back, and the capture thread keeps reopening it.
+      // The daemon keeps running on a lost camera: its partner's frames are tracked alone until
+      // it is back, and the capture thread keeps reopening it.
+      watches_[camera_index]->reported_lost = true;
       if (!lost) {
         std::cerr << "handgridd: camera " << camera.name() << " lost (" << camera.health().detail
                   << "); reopening with back-off" << std::endl;
@@ -201,19 +241,98 @@ void TrackingPipeline::recognise(const tracker::TrackedHands& hands, PipelineSna
   snapshot.right.recognition = recognised_[1];
 }
 
+void TrackingPipeline::watch_cameras(std::int64_t now_us) {
+  for (std::size_t c = 0; c < watches_.size(); ++c) {
+    CameraWatch& watch = *watches_[c];
+    if (watch.lost) continue;
+    const std::int64_t silent_us = now_us - watch.last_frame_us;
+    const std::int64_t allowed_us =
+        watch.delivered ? options_.camera_lost_after_us
+                        : std::max(options_.camera_lost_after_us, kFirstFrameGraceUs);
+    if (!watch.reported_lost && silent_us <= allowed_us) continue;
+    watch.lost = true;
+    std::cerr << "handgridd: camera cam" << c << " (" << cameras_[c]->name() << ") lost ("
+              << (watch.reported_lost ? "the device failed or vanished"
+                                      : "no frame for " + std::to_string(silent_us / 1000) + " ms")
+              << "); tracking on the other camera alone until its frames pair again" << std::endl;
+  }
+}
+
+void TrackingPipeline::track(drivers::FramePair& set, const drivers::FramePairer& pairer) {
+  int cameras_in_set = 0;
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    images_[i] = set.frames[i].image;
+    formats_[i] = tracker_format(set.frames[i].format);
+    cameras_in_set += images_[i].empty() ? 0 : 1;
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  const tracker::TrackedHands hands = tracker_.update(images_, formats_, set.t_us);
+  const auto end = std::chrono::steady_clock::now();
+  // The recording format holds pairs: one camera's frames alone are not recorded.
+  if (recorder_ && cameras_in_set == 2) {
+    recorder_->offer(set.t_us, set.frames[0], set.frames[1]);
+  }
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    if (images_[i].empty()) continue;
+    images_[i].release();
+    recycled_[i]->push(std::move(set.frames[i]), WhenFull::drop_oldest);
+    if (cameras_in_set == 2 && watches_[i]->lost) {
+      watches_[i]->lost = false;
+      std::cerr << "handgridd: camera cam" << i << " (" << cameras_[i]->name()
+                << ") pairs again; tracking on both cameras" << std::endl;
+    }
+  }
+
+  // Exponential smoothing over about 30 frame sets keeps the console figures steady.
+  const double alpha = sets_tracked_ == 0 ? 1.0 : 1.0 / 30.0;
+  const double period_s = std::chrono::duration<double>(end - last_set_time_).count();
+  if (sets_tracked_ > 0 && period_s > 0) fps_ += alpha * (1.0 / period_s - fps_);
+  track_us_ += alpha * (std::chrono::duration<double, std::micro>(end - begin).count() - track_us_);
+  last_set_time_ = end;
+
+  PipelineSnapshot& snapshot = snapshots_.next();
+  snapshot.pairs_processed = ++sets_tracked_;
+  snapshot.t_us = set.t_us;
+  snapshot.cameras_in_set = cameras_in_set;
+  snapshot.single_camera_sets = pairer.counters().singles;
+  snapshot.fps = fps_;
+  snapshot.track_us = track_us_;
+  copy_hand(hands.left, snapshot.left);
+  copy_hand(hands.right, snapshot.right);
+  const auto recognise_begin = std::chrono::steady_clock::now();
+  recognise(hands, snapshot);
+  const auto recognise_end = std::chrono::steady_clock::now();
+  recognise_us_ +=
+      alpha * (std::chrono::duration<double, std::micro>(recognise_end - recognise_begin).count() -
+               recognise_us_);
+  loop_us_ +=
+      alpha * (std::chrono::duration<double, std::micro>(recognise_end - begin).count() - loop_us_);
+  snapshot.recognise_us = recognise_us_;
+  snapshot.loop_us = loop_us_;
+  snapshot.capture_dropped = pairer.counters().overflow_dropped;
+  for (const auto& queue : queues_) snapshot.capture_dropped += queue->dropped();
+  snapshot.unpaired_dropped = pairer.counters().unpaired_dropped;
+  summarise_top_view(tracker_.config().grid, tracker_.cell_likelihood(), snapshot.grid);
+  snapshots_.publish();
+}
+
 void TrackingPipeline::tracking_loop() {
   drivers::FramePairer pairer(options_.pairing_tolerance_us, kPairerDepth);
-  std::vector<cv::Mat> images(cameras_.size());
-  std::vector<tracker::ImageFormat> formats(cameras_.size());
-  std::uint64_t pairs = 0;
-  double fps = 0, track_us = 0, recognise_us = 0, loop_us = 0;
-  auto last_pair_time = std::chrono::steady_clock::now();
+  last_set_time_ = std::chrono::steady_clock::now();
   bool stream_ended = false;
   while (!stopping_ && !stream_ended) {
-    // Take a frame from each camera the pairer holds nothing of: the side that is behind.
+    const std::int64_t now_us = steady_now_us();
+    watch_cameras(now_us);
+    // Take a frame from each camera the pairer holds nothing of: the side that is behind. A lost
+    // camera that is silent is only looked at, never waited for, so its partner's frames keep
+    // moving; one that delivers again is waited for, so that its frames meet their partners.
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
       if (pairer.pending(camera) > 0) continue;
-      auto queued = queues_[camera]->pop_for(kPollTimeout);
+      const CameraWatch& watch = *watches_[camera];
+      const bool silent =
+          watch.reported_lost || now_us - watch.last_frame_us > options_.camera_lost_after_us;
+      const auto timeout = watch.lost && silent ? std::chrono::milliseconds(0) : kPollTimeout;
+      auto queued = queues_[camera]->pop_for(timeout);
       if (!queued) continue;
       // Once a finite source has ended its partner's frames cannot pair any more.
       if (queued->end_of_stream) {
@@ -222,55 +341,21 @@ void TrackingPipeline::tracking_loop() {
       }
       pairer.push(camera, std::move(queued->frame));
     }
+    bool tracked = false;
     while (auto pair = pairer.pop()) {
-      for (std::size_t i = 0; i < images.size(); ++i) {
-        images[i] = pair->frames[i].image;
-        formats[i] = tracker_format(pair->frames[i].format);
-      }
-      const auto begin = std::chrono::steady_clock::now();
-      const tracker::TrackedHands hands = tracker_.update(images, formats, pair->t_us);
-      const auto end = std::chrono::steady_clock::now();
-      if (recorder_) recorder_->offer(pair->t_us, pair->frames[0], pair->frames[1]);
-      for (std::size_t i = 0; i < images.size(); ++i) {
-        images[i].release();
-        recycled_[i]->push(std::move(pair->frames[i]), WhenFull::drop_oldest);
-      }
-
-      // Exponential smoothing over about 30 pairs keeps the console figures steady.
-      const double alpha = pairs == 0 ? 1.0 : 1.0 / 30.0;
-      const double period_s = std::chrono::duration<double>(end - last_pair_time).count();
-      if (pairs > 0 && period_s > 0) fps += alpha * (1.0 / period_s - fps);
-      track_us +=
-          alpha * (std::chrono::duration<double, std::micro>(end - begin).count() - track_us);
-      last_pair_time = end;
-
-      PipelineSnapshot& snapshot = snapshots_.next();
-      snapshot.pairs_processed = ++pairs;
-      snapshot.t_us = pair->t_us;
-      snapshot.fps = fps;
-      snapshot.track_us = track_us;
-      copy_hand(hands.left, snapshot.left);
-      copy_hand(hands.right, snapshot.right);
-      const auto recognise_begin = std::chrono::steady_clock::now();
-      recognise(hands, snapshot);
-      const auto recognise_end = std::chrono::steady_clock::now();
-      recognise_us +=
-          alpha *
-          (std::chrono::duration<double, std::micro>(recognise_end - recognise_begin).count() -
-           recognise_us);
-      loop_us += alpha * (std::chrono::duration<double, std::micro>(recognise_end - begin).count() -
-                          loop_us);
-      snapshot.recognise_us = recognise_us;
-      snapshot.loop_us = loop_us;
-      snapshot.capture_dropped = pairer.counters().overflow_dropped;
-      for (const auto& queue : queues_) snapshot.capture_dropped += queue->dropped();
-      snapshot.unpaired_dropped = pairer.counters().unpaired_dropped;
-      summarise_top_view(tracker_.config().grid, tracker_.cell_likelihood(), snapshot.grid);
-      snapshots_.publish();
-      if (options_.max_pairs != 0 && pairs >= options_.max_pairs) {
+      track(*pair, pairer);
+      tracked = true;
+      if (options_.max_pairs != 0 && pairer.counters().pairs >= options_.max_pairs) {
         finished_ = true;
         return;
       }
+    }
+    if (tracked) continue;
+    // Nothing pairs: with its partner lost, a camera's frames are tracked alone.
+    for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
+      const std::size_t partner = 1 - camera;
+      if (watches_[camera]->lost || !watches_[partner]->lost) continue;
+      while (auto single = pairer.pop_single(camera)) track(*single, pairer);
     }
   }
   finished_ = true;

@@ -12,6 +12,7 @@
 #include "daemon/pipeline/snapshot_buffer.hpp"
 #include "daemon/recording/field_recorder.hpp"
 #include "drivers/camera/camera.hpp"
+#include "drivers/camera/frame_pairer.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -24,7 +25,13 @@ namespace handgrid::daemon {
 
 struct PipelineOptions {
   std::int64_t pairing_tolerance_us = 8333;
-  std::uint64_t max_pairs = 0;  // stop after this many pairs; 0 runs until stop()
+  // A camera is lost when its capture thread says so (the device failed or vanished) or when
+  // it has delivered no frame for this long (a hung driver, a stalled stream). Its partner's
+  // frames are then tracked alone until the lost camera's frames pair again.
+  std::int64_t camera_lost_after_us = 250'000;
+  // Stop after this many pairs of both cameras (one camera's frames tracked alone do not
+  // count); 0 runs until stop().
+  std::uint64_t max_pairs = 0;
   // Copies of the frames for the console's calibrate and selftest commands; may be null.
   std::shared_ptr<FrameTap> frame_tap;
 };
@@ -53,7 +60,8 @@ class TrackingPipeline {
   bool finished() const { return finished_.load(); }
   // Latest snapshot. One reader thread only (the daemon's main thread).
   const PipelineSnapshot& snapshot() { return snapshots_.latest(); }
-  // Each camera's state (streaming, lost, reopening), frames and drops; any thread.
+  // Each camera's state (streaming, lost, reopening), frames and drops; any thread. A camera the
+  // loop counts as lost reads `lost` even while its back end says it streams.
   std::vector<drivers::CameraHealth> camera_health() const;
   // The same with each camera's name (device path), for the console's `cams`.
   std::vector<CameraReport> camera_reports() const;
@@ -65,6 +73,19 @@ class TrackingPipeline {
     drivers::CameraFrame frame;
     bool end_of_stream = false;
   };
+  // What the capture thread and the tracking loop know of one camera, for each other and for
+  // camera_health().
+  struct CameraWatch {
+    std::atomic<std::int64_t> last_frame_us{0};  // steady clock; the pipeline's start at first
+    std::atomic<bool> delivered{false};          // a first frame has come
+    std::atomic<bool> reported_lost{false};      // the capture thread's CaptureStatus::lost
+    std::atomic<bool> lost{false};               // the loop's verdict, until a pair has it again
+  };
+  // Updates each watch's `lost` from the capture threads' news; logs the changes.
+  void watch_cameras(std::int64_t now_us);
+  drivers::CameraHealth watched_health(std::size_t camera) const;
+  // Tracks one frame set (a pair, or one camera's frame) and publishes the snapshot.
+  void track(drivers::FramePair& set, const drivers::FramePairer& pairer);
   void capture_loop(std::size_t camera_index);
   // Sleeps for `delay` in short steps; false as soon as the pipeline is stopping.
   bool wait_unless_stopping(std::chrono::milliseconds delay) const;
@@ -90,6 +111,14 @@ class TrackingPipeline {
   SnapshotBuffer<PipelineSnapshot> snapshots_;
   std::atomic<bool> stopping_{false};
   std::atomic<bool> finished_{false};
+  std::vector<std::unique_ptr<CameraWatch>> watches_;
+  // The tracking loop's own: the images and formats of the frame set being tracked, and the
+  // figures smoothed over frame sets.
+  std::vector<cv::Mat> images_;
+  std::vector<tracker::ImageFormat> formats_;
+  std::uint64_t sets_tracked_ = 0;
+  double fps_ = 0, track_us_ = 0, recognise_us_ = 0, loop_us_ = 0;
+  std::chrono::steady_clock::time_point last_set_time_;
   std::vector<std::thread> capture_threads_;
   std::thread tracking_thread_;
 };

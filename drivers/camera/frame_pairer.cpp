@@ -49,4 +49,15 @@ std::optional<FramePair> FramePairer::pop() {
   return std::nullopt;
 }
 
+std::optional<FramePair> FramePairer::pop_single(std::size_t camera) {
+  auto& side = pending_.at(camera);
+  if (side.count == 0) return std::nullopt;
+  FramePair single;
+  single.t_us = side.front().t_us;
+  single.frames[camera] = std::move(side.front());
+  side.pop_front();
+  ++counters_.singles;
+  return single;
+}
+
 }  // namespace handgrid::drivers

@@ -12,15 +12,17 @@
 
 namespace handgrid::drivers {
 
+// Frames of both cameras, or of one when the other is lost: the absent camera's image is empty.
 struct FramePair {
   std::array<CameraFrame, 2> frames;
-  std::int64_t t_us = 0;  // mean of the two capture times
+  std::int64_t t_us = 0;  // mean of the two capture times; the one frame's time when single
 };
 
 struct PairingCounters {
   std::uint64_t pairs = 0;
   std::uint64_t unpaired_dropped = 0;  // frames with no partner within tolerance
   std::uint64_t overflow_dropped = 0;  // frames pushed out because a side was full
+  std::uint64_t singles = 0;           // one-camera frame sets (pop_single)
 };
 
 class FramePairer {
@@ -32,6 +34,8 @@ class FramePairer {
   void push(std::size_t camera, CameraFrame frame);
   // The oldest pair that can be formed, or nothing yet.
   std::optional<FramePair> pop();
+  // The oldest frame of `camera` alone, for when its partner is lost and nothing can pair.
+  std::optional<FramePair> pop_single(std::size_t camera);
   const PairingCounters& counters() const { return counters_; }
   std::size_t pending(std::size_t camera) const { return pending_.at(camera).count; }
 

@@ -47,12 +47,14 @@ CanFrame frame_of(std::uint32_t id_base, CanFrameOffset offset, std::uint8_t siz
 }
 
 // Position and velocity frames share one layout: x, y, z as signed 16-bit at bytes 0, 2, 4 in
-// units of 1 mm (or mm/s), the valid flag at bit 48, the frame counter's low byte at byte 7.
+// units of 1 mm (or mm/s), the valid flag at bit 48, the one-camera flag at bit 49, the frame
+// counter's low byte at byte 7.
 CanFrame encode_motion(const HandState& hand, const std::array<double, 3>& vector_m,
                        std::uint32_t frame_counter, CanFrameOffset offset, std::uint32_t id_base) {
   CanFrame frame = frame_of(id_base, offset, 8);
   for (std::size_t axis = 0; axis < 3; ++axis) put_s16(frame, 2 * axis, vector_m[axis] * 1000.0);
-  frame.data[6] = hand.valid ? 0x01 : 0x00;
+  frame.data[6] =
+      static_cast<std::uint8_t>((hand.valid ? 0x01 : 0x00) | (hand.one_camera ? 0x02 : 0x00));
   frame.data[7] = static_cast<std::uint8_t>(frame_counter & 0xFF);
   return frame;
 }

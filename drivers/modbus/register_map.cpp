@@ -26,8 +26,8 @@ void put_pair(InputRegisters& registers, std::uint16_t address,
 }
 
 void encode_hand(const HandState& hand, std::uint16_t base, InputRegisters& registers) {
-  registers[base + hand::flags] =
-      static_cast<std::uint16_t>((hand.valid ? 1u : 0u) | (hand.action_decided ? 2u : 0u));
+  registers[base + hand::flags] = static_cast<std::uint16_t>(
+      (hand.valid ? 1u : 0u) | (hand.action_decided ? 2u : 0u) | (hand.one_camera ? 4u : 0u));
   for (std::uint16_t axis = 0; axis < 3; ++axis) {
     registers[base + hand::position_mm + axis] = saturated_int16(hand.position_m[axis] * 1000.0);
     registers[base + hand::velocity_mm_s + axis] =

@@ -35,7 +35,7 @@ inline constexpr std::uint16_t count = 60;
 
 // Offsets inside a hand block.
 namespace hand {
-inline constexpr std::uint16_t flags = 0;          // bit 0 valid, bit 1 action decided
+inline constexpr std::uint16_t flags = 0;  // bit 0 valid, bit 1 action decided, bit 2 one camera
 inline constexpr std::uint16_t position_mm = 1;    // x, y, z int16
 inline constexpr std::uint16_t velocity_mm_s = 4;  // x, y, z int16, saturated
 inline constexpr std::uint16_t action = 7;         // Action code, when decided

@@ -43,6 +43,9 @@ struct HandState {
   double action_confidence = 0;  // 0..1
   std::uint32_t steps_completed = 0;
   Action last_step = Action::idle;
+  // Position and velocity from one camera (the other lost): the distance along that camera's
+  // line of sight is held from the last two-camera depth, not measured.
+  bool one_camera = false;
 };
 
 struct ApplianceState {

@@ -1,5 +1,6 @@
 // The capture thread keeps the daemon running through a lost camera: it reopens the camera with
-// back-off and tracking resumes once frames come again.
+// back-off, the other camera's frames are tracked alone meanwhile, and pairs resume once frames
+// come again.
 #include "daemon/pipeline/tracking_pipeline.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,8 @@ namespace {
 using namespace std::chrono_literals;
 
 // A live camera that is lost until start() has been called `starts_to_recover` times, then
-// delivers black 640x480 frames at 30 fps on a shared timeline.
+// delivers black 640x480 frames at 30 fps stamped by the monotonic clock, as V4L2 stamps them,
+// on the 30 fps ticks: frames of two such cameras taken together pair.
 class FlakyCamera : public drivers::Camera {
  public:
   explicit FlakyCamera(int starts_to_recover) : starts_to_recover_(starts_to_recover) {}
@@ -24,7 +26,10 @@ class FlakyCamera : public drivers::Camera {
     if (starts_ < starts_to_recover_) return drivers::CaptureStatus::lost;
     std::this_thread::sleep_for(33ms);
     out.image = cv::Mat::zeros(480, 640, CV_8UC3);
-    out.t_us = sequence_ * 33'333;
+    const auto now_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                            std::chrono::steady_clock::now().time_since_epoch())
+                            .count();
+    out.t_us = (now_us + 16'666) / 33'333 * 33'333;
     out.sequence = sequence_++;
     return drivers::CaptureStatus::frame;
   }
@@ -73,7 +78,11 @@ TEST(CameraReopen, ALostCameraIsReopenedWithBackOffAndTrackingResumes) {
   EXPECT_EQ(health[1].state, drivers::CameraState::streaming);
   EXPECT_EQ(health[1].reopen_attempts, 2u);
   pipeline.stop();
-  EXPECT_EQ(pipeline.snapshot().pairs_processed, 5u);
+  const PipelineSnapshot& snapshot = pipeline.snapshot();
+  // Camera 0 alone for the 0.75 s camera 1 was lost (about 22 frames at 30 fps), then 5 pairs.
+  EXPECT_GT(snapshot.single_camera_sets, 5u);
+  EXPECT_EQ(snapshot.pairs_processed - snapshot.single_camera_sets, 5u);
+  EXPECT_EQ(snapshot.cameras_in_set, 2);
 }
 
 }  // namespace

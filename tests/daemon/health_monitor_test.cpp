@@ -60,6 +60,27 @@ TEST(HealthMonitor, OneCameraLostIsDegradedWithTheCameraBit) {
   EXPECT_EQ(r.reason, "1 of 2 cameras not delivering");
 }
 
+TEST(HealthMonitor, ALostCameraIsNamedWithTheCameraTrackingAlone) {
+  HealthMonitor monitor(HealthTimeouts{}, kStart_us);
+  auto in = healthy(kStart_us + 20'000'000);
+  in.cameras_streaming = 1;
+  in.cameras_lost = 1;
+  in.cameras = {{"cam0 (/dev/handgrid-cam0)", true}, {"cam1 (/dev/handgrid-cam1)", false}};
+  const auto r = monitor.evaluate(in);
+  EXPECT_EQ(r.health, Health::degraded);
+  EXPECT_EQ(r.fault_bits, d::fault_camera_lost);
+  EXPECT_EQ(r.reason, "camera cam1 (/dev/handgrid-cam1) lost: tracking on cam0 only");
+
+  // Both gone: no frame set advances, a fault however the cameras are named.
+  in.cameras_streaming = 0;
+  in.cameras_lost = 2;
+  in.cameras[0].delivering = false;
+  in.last_pair_us = kStart_us + 17'000'000;
+  const auto none = monitor.evaluate(in);
+  EXPECT_EQ(none.health, Health::fault);
+  EXPECT_NE(none.reason.find("no camera delivers frames"), std::string::npos) << none.reason;
+}
+
 TEST(HealthMonitor, AStalledLoopIsAFaultNamingHowLong) {
   HealthMonitor monitor(HealthTimeouts{}, kStart_us);
   monitor.evaluate(healthy(kStart_us + 1'000'000));

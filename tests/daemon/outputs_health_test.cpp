@@ -35,7 +35,7 @@ class OutputsHealth : public ::testing::Test {
     config_.modbus.heartbeat_timeout_us = 300'000;
     config_.health_stall_timeout_us = 400'000;
     config_.recognition_enabled = false;
-    cameras_ = {streaming(), streaming()};
+    cameras_ = {{"/dev/handgrid-cam0", streaming()}, {"/dev/handgrid-cam1", streaming()}};
     runner_ = std::make_unique<OutputsRunner>(config_, false, [this] {
       std::lock_guard lock(cameras_mutex_);
       return cameras_;
@@ -69,7 +69,7 @@ class OutputsHealth : public ::testing::Test {
   static CameraHealth streaming() { return {CameraState::streaming, 0, 0, 0, ""}; }
   void set_camera(std::size_t i, CameraState state) {
     std::lock_guard lock(cameras_mutex_);
-    cameras_[i].state = state;
+    cameras_[i].health.state = state;
   }
   // Polls the runner's report until its health is `wanted`, with a generous deadline.
   OutputsRunner::Report wait_for(drivers::Health wanted) {
@@ -100,7 +100,7 @@ class OutputsHealth : public ::testing::Test {
 
   DaemonConfig config_;
   std::mutex cameras_mutex_;
-  std::vector<CameraHealth> cameras_;
+  std::vector<CameraReport> cameras_;
   std::unique_ptr<OutputsRunner> runner_;
   std::atomic<bool> tracking_{true};
   std::atomic<bool> stop_{false};
@@ -124,7 +124,7 @@ TEST_F(OutputsHealth, ALostCameraDegradesThenNoCameraIsAFault) {
   set_camera(1, CameraState::lost);
   auto report = wait_for(drivers::Health::degraded);
   EXPECT_EQ(report.state.health, drivers::Health::degraded);
-  EXPECT_EQ(report.reason, "1 of 2 cameras not delivering");
+  EXPECT_EQ(report.reason, "camera cam1 (/dev/handgrid-cam1) lost: tracking on cam0 only");
   EXPECT_EQ(drivers::pattern_for(report.state), LightPattern::degraded);
   auto [status, faults] = wait_for_registers(kDegraded);
   EXPECT_EQ(status & 0xF, kDegraded);

@@ -145,5 +145,21 @@ TEST(FramePairer, ACameraShiftedBeyondTheToleranceIsPairedWithTheWrongMoment) {
   }
 }
 
+TEST(FramePairer, SingleTakesTheOldestFrameOfOneCameraAlone) {
+  FramePairer pairer(8333, 4);
+  pairer.push(0, at(1000));
+  pairer.push(0, at(17667));
+  EXPECT_FALSE(pairer.pop());
+  auto single = pairer.pop_single(0);
+  ASSERT_TRUE(single);
+  EXPECT_EQ(single->t_us, 1000);
+  EXPECT_EQ(single->frames[0].t_us, 1000);
+  EXPECT_TRUE(single->frames[1].image.empty());
+  EXPECT_EQ(pairer.pending(0), 1u);
+  EXPECT_FALSE(pairer.pop_single(1));
+  EXPECT_EQ(pairer.counters().singles, 1u);
+  EXPECT_EQ(pairer.counters().pairs, 0u);
+}
+
 }  // namespace
 }  // namespace handgrid::drivers

@@ -74,12 +74,14 @@ std::vector<std::string> describe(const ApplianceState& s, std::uint8_t alive, s
                           {hand + "PosY", h.position_m[1] * 1000},
                           {hand + "PosZ", h.position_m[2] * 1000},
                           {hand + "PosValid", h.valid},
+                          {hand + "PosOneCamera", h.one_camera},
                           {hand + "PosFrameCounter", counter}}));
     lines.push_back(line(base, encode_velocity(s, side, base),
                          {{hand + "VelX", h.velocity_m_s[0] * 1000},
                           {hand + "VelY", h.velocity_m_s[1] * 1000},
                           {hand + "VelZ", h.velocity_m_s[2] * 1000},
                           {hand + "VelValid", h.valid},
+                          {hand + "VelOneCamera", h.one_camera},
                           {hand + "VelFrameCounter", counter}}));
     lines.push_back(line(base, encode_action(s, side, base),
                          {{hand + "Action", static_cast<double>(h.action)},
@@ -102,6 +104,7 @@ ApplianceState running_state() {
             17,   Action::reach_cube};
   s.right = {true,  {0.955, 0.318, 0.021}, {-0.35, 0.0, 2.75},  true, Action::assemble,
              0.414, 4000000000u,           Action::retract_bolt};
+  s.right.one_camera = true;
   return s;
 }
 

@@ -64,6 +64,15 @@ TEST(CanFrameCodec, StatusSaturatesRateAndModel) {
   EXPECT_EQ(f.data[7], 0xFF);
 }
 
+TEST(CanFrameCodec, OneCameraIsBit49OfPositionAndVelocity) {
+  ApplianceState s;
+  s.left.valid = true;
+  s.left.one_camera = true;
+  EXPECT_EQ(encode_position(s, HandSide::left, kDefaultCanIdBase).data[6], 0x03);
+  EXPECT_EQ(encode_velocity(s, HandSide::left, kDefaultCanIdBase).data[6], 0x03);
+  EXPECT_EQ(encode_position(s, HandSide::right, kDefaultCanIdBase).data[6], 0x00);
+}
+
 TEST(CanFrameCodec, PositionIsMillimetresLittleEndianWithValidAndCounter) {
   // 123 = 0x007B, -46 = 0xFFD2 (-45.6 rounds away), 1500 = 0x05DC, valid, counter low byte 0x45.
   const CanFrame f = encode_position(example_state(), HandSide::left, kDefaultCanIdBase);

@@ -40,6 +40,16 @@ TEST(ModbusRegisterMap, StatusWordCarriesHealthAndFlags) {
   EXPECT_EQ(encode_input_registers(state, 0)[input::status_word], 0x0014);
 }
 
+TEST(ModbusRegisterMap, HandFlagsSayValidDecidedAndOneCamera) {
+  ApplianceState state;
+  state.left.valid = true;
+  state.left.one_camera = true;
+  state.right.action_decided = true;
+  const auto registers = encode_input_registers(state, 0);
+  EXPECT_EQ(registers[16], 0x0005);  // left: valid (bit 0) | one camera (bit 2)
+  EXPECT_EQ(registers[32], 0x0002);  // right: decided (bit 1) only
+}
+
 TEST(ModbusRegisterMap, PositionsSaturateInsteadOfWrapping) {
   ApplianceState state;
   state.left.position_m = {40.0, -33.0, -0.0004};
