@@ -323,15 +323,23 @@ void TrackingPipeline::tracking_loop() {
   while (!stopping_ && !stream_ended) {
     const std::int64_t now_us = steady_now_us();
     watch_cameras(now_us);
-    // Take a frame from each camera the pairer holds nothing of: the side that is behind. A lost
-    // camera that is silent is only looked at, never waited for, so its partner's frames keep
-    // moving; one that delivers again is waited for, so that its frames meet their partners.
+    // A lost camera is silent (no frame within the timeout, or its device failed), or returning:
+    // delivering again, not yet paired.
+    bool silent[2] = {false, false}, returning[2] = {false, false};
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
-      if (pairer.pending(camera) > 0) continue;
       const CameraWatch& watch = *watches_[camera];
-      const bool silent =
-          watch.reported_lost || now_us - watch.last_frame_us > options_.camera_lost_after_us;
-      const auto timeout = watch.lost && silent ? std::chrono::milliseconds(0) : kPollTimeout;
+      silent[camera] = watch.lost && (watch.reported_lost ||
+                                      now_us - watch.last_frame_us > options_.camera_lost_after_us);
+      returning[camera] = watch.lost && !silent[camera];
+    }
+    // Take a frame from each camera the pairer holds nothing of: the side that is behind. A
+    // silent camera is only looked at, never waited for, so its partner's frames keep moving; a
+    // returning one is waited for, and its partner keeps a second frame, so that a returning
+    // camera one frame behind in its queue meets its partner's frame of the same moment.
+    for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
+      const std::size_t wanted = returning[1 - camera] ? 2 : 1;
+      if (pairer.pending(camera) >= wanted) continue;
+      const auto timeout = silent[camera] ? std::chrono::milliseconds(0) : kPollTimeout;
       auto queued = queues_[camera]->pop_for(timeout);
       if (!queued) continue;
       // Once a finite source has ended its partner's frames cannot pair any more.
@@ -351,11 +359,16 @@ void TrackingPipeline::tracking_loop() {
       }
     }
     if (tracked) continue;
-    // Nothing pairs: with its partner lost, a camera's frames are tracked alone.
+    // Nothing pairs: with its partner lost, a camera's frames are tracked alone; while the
+    // partner returns, all but the newest, which may still pair.
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
       const std::size_t partner = 1 - camera;
       if (watches_[camera]->lost || !watches_[partner]->lost) continue;
-      while (auto single = pairer.pop_single(camera)) track(*single, pairer);
+      const std::size_t keep = returning[partner] ? 1 : 0;
+      while (pairer.pending(camera) > keep) {
+        auto single = pairer.pop_single(camera);
+        track(*single, pairer);
+      }
     }
   }
   finished_ = true;

@@ -17,7 +17,7 @@ add_dependencies(handgrid_daemon_process_tests handgridd)
 # recording; and, in a binary of its own (it replaces the global operator new), the
 # allocation-free steady state.
 handgrid_add_test(handgrid_pipeline_tests
-  SOURCES native_format_test.cpp field_recorder_test.cpp
+  SOURCES native_format_test.cpp field_recorder_test.cpp one_camera_lost_test.cpp
   LIBS handgrid_daemon)
 handgrid_add_test(handgrid_pipeline_allocation_tests
   SOURCES pipeline_allocation_test.cpp
