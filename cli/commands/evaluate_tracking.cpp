@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace handgrid::cli {
@@ -48,7 +49,8 @@ void split_arguments(const Arguments& args, Arguments& dirs, Arguments& options)
       continue;
     }
     options.push_back(arg);
-    const bool takes_value = arg == "--config" || arg == "--track";
+    const bool takes_value =
+        arg == "--config" || arg == "--track" || arg == "--lose-camera" || arg == "--lose-after-s";
     if (takes_value && i + 1 < args.size()) options.push_back(args[++i]);
   }
 }
@@ -63,6 +65,10 @@ int run_evaluate_tracking(const Arguments& args) {
                   "standard deviation of the error, the 3D RMSE, and left/right swaps.");
   cli.option("config", "FILE", "handgridd configuration whose tracker keys to use")
       .option("track", "FILE", "an existing track.csv of the (single) recording instead")
+      .option("lose-camera", "CAM",
+              "leave camera CAM (0 or 1) out from --lose-after-s on, as when it is lost, and "
+              "measure only the frames tracked without it")
+      .option("lose-after-s", "SECONDS", "when --lose-camera starts (default 1)")
       .flag("json", "print one JSON line with the totals instead of the table");
   add_pipeline_flags(cli);
   add_skin_model_option(cli);
@@ -78,6 +84,12 @@ int run_evaluate_tracking(const Arguments& args) {
   apply_pipeline_flags(cli, config);
   const tracker::SkinModel skin = skin_model_for(cli);
   const bool json = cli.get_flag("json");
+  std::optional<CameraLoss> loss;
+  double lose_after_s = 1.0;
+  if (cli.has("lose-camera")) {
+    loss = CameraLoss{static_cast<std::size_t>(cli.get_int("lose-camera", 0, 1)), 0};
+    if (cli.has("lose-after-s")) lose_after_s = cli.get_double("lose-after-s", 0.0, 3600.0);
+  }
 
   tracker::TrackingAccuracyAccumulator total(config.grid);
   for (const std::string& dir : dirs) {
@@ -85,14 +97,27 @@ int run_evaluate_tracking(const Arguments& args) {
     if (recording.truth().empty()) {
       throw UsageError("handgrid evaluate-tracking: " + dir + " has no truth.csv");
     }
+    std::vector<formats::TruthRow> truth = recording.truth();
+    std::string title = dir;
+    if (loss) {
+      loss->from_pair = static_cast<std::size_t>(lose_after_s * recording.info().fps);
+      if (loss->from_pair >= recording.frames().size()) {
+        throw UsageError("handgrid evaluate-tracking: --lose-after-s is past the end of " + dir);
+      }
+      const std::int64_t first_lost_frame = recording.frames()[loss->from_pair].frame;
+      std::erase_if(truth,
+                    [&](const formats::TruthRow& row) { return row.frame < first_lost_frame; });
+      title += " (cam" + std::to_string(loss->camera) + " lost from pair " +
+               std::to_string(loss->from_pair) + ": frames tracked from one camera only)";
+    }
     const std::vector<formats::TrackRow> track =
-        cli.has("track")
-            ? formats::read_track(cli.get("track"))
-            : track_recording(recording, config, skin, "handgrid evaluate-tracking " + dir);
+        cli.has("track") ? formats::read_track(cli.get("track"))
+                         : track_recording(recording, config, skin,
+                                           "handgrid evaluate-tracking " + dir, {}, loss);
     tracker::TrackingAccuracyAccumulator one(config.grid);
-    add_to_accuracy(recording.truth(), track, one);
-    add_to_accuracy(recording.truth(), track, total);
-    if (!json) print_accuracy(dir, one.result());
+    add_to_accuracy(truth, track, one);
+    add_to_accuracy(truth, track, total);
+    if (!json) print_accuracy(title, one.result());
   }
   const tracker::TrackingAccuracy a = total.result();
   if (json) {

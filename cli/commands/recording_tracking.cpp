@@ -45,7 +45,8 @@ std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& r
                                                const tracker::TrackerConfig& config,
                                                const tracker::SkinModel& skin,
                                                const std::string& task,
-                                               const TrackedFrameSink& sink) {
+                                               const TrackedFrameSink& sink,
+                                               const std::optional<CameraLoss>& loss) {
   tracker::HandTracker tracker(recording.calibration(), config, skin);
   const auto& frames = recording.frames();
   const std::size_t cameras = recording.info().cameras.size();
@@ -54,7 +55,10 @@ std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& r
   std::vector<cv::Mat> images(cameras);
   ProgressLine progress(task, static_cast<long long>(frames.size()));
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    for (std::size_t c = 0; c < cameras; ++c) images[c] = recording.read_image(c, frames[i].frame);
+    for (std::size_t c = 0; c < cameras; ++c) {
+      const bool lost = loss && loss->camera == c && i >= loss->from_pair;
+      images[c] = lost ? cv::Mat() : recording.read_image(c, frames[i].frame);
+    }
     const tracker::TrackedHands hands = tracker.update(images, frames[i].t_us);
     formats::TrackRow row;
     row.frame = frames[i].frame;

@@ -8,6 +8,7 @@
 #include "formats/track_file.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,20 @@ using TrackedFrameSink =
     std::function<void(std::int64_t frame, const std::vector<cv::Mat>& images,
                        const tracker::HandTracker& tracker, const tracker::TrackedHands& hands)>;
 
+// A camera left out of every frame set from the frame pair `from_pair` (an index into the
+// recording's frames) on, as the daemon tracks when that camera is lost.
+struct CameraLoss {
+  std::size_t camera = 1;
+  std::size_t from_pair = 0;
+};
+
 // One track.csv row per frame pair of the recording, with a progress line named `task`.
 std::vector<formats::TrackRow> track_recording(const formats::RecordingReader& recording,
                                                const tracker::TrackerConfig& config,
                                                const tracker::SkinModel& skin,
                                                const std::string& task,
-                                               const TrackedFrameSink& sink = {});
+                                               const TrackedFrameSink& sink = {},
+                                               const std::optional<CameraLoss>& loss = {});
 
 // Feeds every frame that has truth into `accumulator`, pairing rows by frame index.
 void add_to_accuracy(const std::vector<formats::TruthRow>& truth,

@@ -25,8 +25,9 @@ std::string hand_line(const char* name, const drivers::HandState& hand) {
   return std::string(name) + ": " +
          format("%6.3f %6.3f %6.3f m", hand.position_m[0], hand.position_m[1], hand.position_m[2]) +
          "  v " +
-         format("%6.2f %6.2f %6.2f m/s\n", hand.velocity_m_s[0], hand.velocity_m_s[1],
-                hand.velocity_m_s[2]);
+         format("%6.2f %6.2f %6.2f m/s", hand.velocity_m_s[0], hand.velocity_m_s[1],
+                hand.velocity_m_s[2]) +
+         (hand.one_camera ? "  (one camera: depth held, not measured)\n" : "\n");
 }
 
 std::string action_line(const char* name, const drivers::HandState& hand) {
@@ -136,6 +137,11 @@ void add_daemon_commands(CommandInterpreter& interpreter, const ConsoleContext& 
                            "\nfaults: " + fault_names(r.state.fault_bits) + "\ntracking " +
                            (r.state.tracking_enabled ? "enabled" : "disabled by the controller") +
                            "\n" + line;
+         if (r.snapshot.single_camera_sets > 0) {
+           out += "frame sets from one camera since start: " +
+                  std::to_string(r.snapshot.single_camera_sets) +
+                  (r.snapshot.cameras_in_set == 1 ? " (the last one too)" : "") + "\n";
+         }
          if (live != nullptr) out += "config: " + live->last_outcome() + "\n";
          return text(out);
        }});

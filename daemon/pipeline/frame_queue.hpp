@@ -70,6 +70,11 @@ class FrameQueue {
     space_.notify_all();
   }
 
+  bool empty() const {
+    std::lock_guard lock(mutex_);
+    return count_ == 0;
+  }
+
   std::uint64_t dropped() const {
     std::lock_guard lock(mutex_);
     return dropped_;

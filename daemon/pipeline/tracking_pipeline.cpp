@@ -205,6 +205,9 @@ void TrackingPipeline::capture_loop(std::size_t camera_index) {
       // A frame the full queue dropped comes back, to be decoded into again.
       QueuedFrame displaced;
       if (!queues_[camera_index]->push({std::move(frame), false}, when_full, &displaced)) return;
+      // A full-speed replay waits for room in its queue: the hand-over counts as its frame time,
+      // so the wait does not read as silence.
+      watches_[camera_index]->last_frame_us = steady_now_us();
       frame = std::move(displaced.frame);
     } else if (status == drivers::CaptureStatus::finished) {
       queues_[camera_index]->push({{}, true}, WhenFull::wait);
@@ -241,6 +244,13 @@ void TrackingPipeline::recognise(const tracker::TrackedHands& hands, PipelineSna
   snapshot.right.recognition = recognised_[1];
 }
 
+bool TrackingPipeline::silent(std::size_t camera, std::int64_t now_us,
+                              std::int64_t allowed_us) const {
+  const CameraWatch& watch = *watches_[camera];
+  return watch.reported_lost ||
+         (now_us - watch.last_frame_us > allowed_us && queues_[camera]->empty());
+}
+
 void TrackingPipeline::watch_cameras(std::int64_t now_us) {
   for (std::size_t c = 0; c < watches_.size(); ++c) {
     CameraWatch& watch = *watches_[c];
@@ -249,7 +259,7 @@ void TrackingPipeline::watch_cameras(std::int64_t now_us) {
     const std::int64_t allowed_us =
         watch.delivered ? options_.camera_lost_after_us
                         : std::max(options_.camera_lost_after_us, kFirstFrameGraceUs);
-    if (!watch.reported_lost && silent_us <= allowed_us) continue;
+    if (!silent(c, now_us, allowed_us)) continue;
     watch.lost = true;
     std::cerr << "handgridd: camera cam" << c << " (" << cameras_[c]->name() << ") lost ("
               << (watch.reported_lost ? "the device failed or vanished"
@@ -325,12 +335,11 @@ void TrackingPipeline::tracking_loop() {
     watch_cameras(now_us);
     // A lost camera is silent (no frame within the timeout, or its device failed), or returning:
     // delivering again, not yet paired.
-    bool silent[2] = {false, false}, returning[2] = {false, false};
+    bool quiet[2] = {false, false}, returning[2] = {false, false};
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
-      const CameraWatch& watch = *watches_[camera];
-      silent[camera] = watch.lost && (watch.reported_lost ||
-                                      now_us - watch.last_frame_us > options_.camera_lost_after_us);
-      returning[camera] = watch.lost && !silent[camera];
+      const bool lost = watches_[camera]->lost;
+      quiet[camera] = lost && silent(camera, now_us, options_.camera_lost_after_us);
+      returning[camera] = lost && !quiet[camera];
     }
     // Take a frame from each camera the pairer holds nothing of: the side that is behind. A
     // silent camera is only looked at, never waited for, so its partner's frames keep moving; a
@@ -339,7 +348,7 @@ void TrackingPipeline::tracking_loop() {
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
       const std::size_t wanted = returning[1 - camera] ? 2 : 1;
       if (pairer.pending(camera) >= wanted) continue;
-      const auto timeout = silent[camera] ? std::chrono::milliseconds(0) : kPollTimeout;
+      const auto timeout = quiet[camera] ? std::chrono::milliseconds(0) : kPollTimeout;
       auto queued = queues_[camera]->pop_for(timeout);
       if (!queued) continue;
       // Once a finite source has ended its partner's frames cannot pair any more.

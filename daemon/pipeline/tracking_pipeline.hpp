@@ -83,6 +83,9 @@ class TrackingPipeline {
   };
   // Updates each watch's `lost` from the capture threads' news; logs the changes.
   void watch_cameras(std::int64_t now_us);
+  // Whether the camera has failed, or has delivered nothing for `allowed_us` with no frame
+  // waiting in its queue (a full-speed replay's capture thread waits for room, it is not silent).
+  bool silent(std::size_t camera, std::int64_t now_us, std::int64_t allowed_us) const;
   drivers::CameraHealth watched_health(std::size_t camera) const;
   // Tracks one frame set (a pair, or one camera's frame) and publishes the snapshot.
   void track(drivers::FramePair& set, const drivers::FramePairer& pairer);

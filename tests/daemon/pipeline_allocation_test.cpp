@@ -64,5 +64,36 @@ TEST(PipelineAllocation, NoHeapAllocationPerFramePairInSteadyState) {
   EXPECT_EQ(last.unpaired_dropped, 0u);
 }
 
+// With cam1 held for good (cameras.replay.hold_camera) cam0's frames are tracked alone; that path
+// allocates nothing per frame set either.
+TEST(PipelineAllocation, NoHeapAllocationPerOneCameraFrameSetInSteadyState) {
+  DaemonConfig config;
+  config.replay_recording = kShare / "recordings/sim-default";
+  config.replay_recorded_speed = false;
+  config.replay_loop = true;
+  config.recognition_model = kShare / "tower-task.model.yaml";
+  config.replay_hold_after_frames = 60;
+  config.replay_hold_camera = 1;
+  RunningPipeline running = make_pipeline(config, {});
+  ASSERT_TRUE(running.recognising) << running.description;
+  TrackingPipeline& pipeline = *running.pipeline;
+  pipeline.start();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  while (pipeline.snapshot().single_camera_sets < 120 && !pipeline.finished() &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_GE(pipeline.snapshot().single_camera_sets, 120u) << "cam0 was never tracked alone";
+  const long before = allocations.load();
+  const std::uint64_t first = pipeline.snapshot().pairs_processed;
+  const bool reached = wait_for_pairs(pipeline, first + 300);
+  const long during = allocations.load() - before;
+  const PipelineSnapshot last = pipeline.snapshot();
+  pipeline.stop();
+  ASSERT_TRUE(reached);
+  EXPECT_EQ(during, 0) << "over " << last.pairs_processed - first << " one-camera frame sets";
+  EXPECT_EQ(last.cameras_in_set, 1);
+}
+
 }  // namespace
 }  // namespace handgrid::daemon
