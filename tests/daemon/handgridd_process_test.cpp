@@ -356,7 +356,10 @@ TEST_F(Handgridd, AStalledFrameLoopStopsTheWatchdog) {
   NotifySocket notify(dir_ / "notify.sock");
   start(&notify, 200'000);
   ASSERT_TRUE(notify.wait_for("READY=1", 60000)) << read_file(log_file_);
-  ASSERT_TRUE(notify.wait_for("STATUS=fault (no frame pair tracked for", 60000)) << notify.all();
+  // Both cameras silent: both lost (cameras.lost_after_ms), and the loop stalls.
+  ASSERT_TRUE(
+      notify.wait_for("STATUS=fault (no camera delivers frames; no frame pair tracked for", 60000))
+      << notify.all();
   // Stalled: for two seconds (ten watchdog periods) no WATCHDOG=1, with the process still
   // there, so systemd's WatchdogSec= would fire and restart it.
   const auto stalled_at = Clock::now();
