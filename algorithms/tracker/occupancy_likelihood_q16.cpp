@@ -5,6 +5,8 @@
 // over cameras stays scalar, as it is one multiply per camera and cell.
 #include "algorithms/tracker/occupancy_likelihood_q16.hpp"
 
+#include "algorithms/tracker/occupancy_likelihood.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -46,6 +48,8 @@ void OccupancyLikelihoodQ16::compute(const ScreenRectangles& rectangles,
   const int cells = rectangles.cell_count();
   integrals_.resize(masks.size());
   for (int c = 0; c < cameras; ++c) {
+    // An absent camera's integral keeps its buffer for when the camera is back.
+    if (masks[c].empty()) continue;
     if (masks[c].type() != CV_8UC1 || masks[c].size() != rectangles.image_size_px()) {
       throw std::invalid_argument(
           "occupancy likelihood: mask size or type does not match the "
@@ -56,12 +60,13 @@ void OccupancyLikelihoodQ16::compute(const ScreenRectangles& rectangles,
     skin_fractions_q16(integrals_[c].ptr<std::int32_t>(), corners_.data() + first,
                        reciprocals_.data() + first, cells, fractions_q16_.data() + first);
   }
-  const int needed = std::min(min_cameras_seeing_, cameras);
+  const int needed = std::min(min_cameras_seeing_, present_camera_count(masks));
   likelihood_q16.resize(static_cast<std::size_t>(cells));
   for (int cell = 0; cell < cells; ++cell) {
     std::uint64_t product = kOneQ16;
     int seeing = 0;
     for (int c = 0; c < cameras; ++c) {
+      if (masks[static_cast<std::size_t>(c)].empty()) continue;
       if (!rectangles.at(c, cell).visible()) continue;
       ++seeing;
       const std::uint64_t fraction_q16 = fractions_q16_[static_cast<std::size_t>(c) * cells + cell];
