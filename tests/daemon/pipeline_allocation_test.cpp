@@ -70,10 +70,10 @@ TEST(PipelineAllocation, NoHeapAllocationPerOneCameraFrameSetInSteadyState) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ASSERT_GE(pipeline.snapshot().single_camera_sets, 120u) << "cam0 was never tracked alone";
-  const long before = allocations.load();
+  const long before = handgrid::test::allocations_so_far();
   const std::uint64_t first = pipeline.snapshot().pairs_processed;
   const bool reached = wait_for_pairs(pipeline, first + 300);
-  const long during = allocations.load() - before;
+  const long during = handgrid::test::allocations_so_far() - before;
   const PipelineSnapshot last = pipeline.snapshot();
   pipeline.stop();
   ASSERT_TRUE(reached);
