@@ -98,20 +98,31 @@ void FixedEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
   }
 }
 
+namespace {
+
+// The one definition of the quadratic forms, for the wide weights and the narrow ones alike.
+template <typename Weight>
+void quadratic_forms_of(const std::int32_t* xq, const std::int32_t* means, const Weight* weights,
+                        int dimension, int states, std::int64_t* quadratic) {
+  for (int i = 0; i < states; ++i) {
+    const std::int32_t* m = means + static_cast<std::size_t>(i) * dimension;
+    const Weight* w = weights + static_cast<std::size_t>(i) * dimension;
+    std::int64_t sum = 0;
+    for (int k = 0; k < dimension; ++k) {
+      const std::int64_t diff = std::int64_t{xq[k]} - m[k];
+      sum += diff * diff * static_cast<std::int64_t>(w[k]);
+    }
+    quadratic[i] = sum;
+  }
+}
+
+}  // namespace
+
 namespace portable {
 
 void quadratic_forms(const std::int32_t* xq, const std::int32_t* means, const std::int64_t* weights,
                      int dimension, int states, std::int64_t* quadratic) {
-  for (int i = 0; i < states; ++i) {
-    const std::int32_t* m = means + static_cast<std::size_t>(i) * dimension;
-    const std::int64_t* w = weights + static_cast<std::size_t>(i) * dimension;
-    std::int64_t sum = 0;
-    for (int k = 0; k < dimension; ++k) {
-      const std::int64_t diff = std::int64_t{xq[k]} - m[k];
-      sum += diff * diff * w[k];
-    }
-    quadratic[i] = sum;
-  }
+  quadratic_forms_of(xq, means, weights, dimension, states, quadratic);
 }
 
 }  // namespace portable
@@ -123,16 +134,7 @@ const char* quadratic_forms_variant() { return "portable"; }
 void quadratic_forms(const std::int32_t* xq, const std::int32_t* means,
                      const std::uint32_t* weights, int dimension, int states,
                      std::int64_t* quadratic) {
-  for (int i = 0; i < states; ++i) {
-    const std::int32_t* m = means + static_cast<std::size_t>(i) * dimension;
-    const std::uint32_t* w = weights + static_cast<std::size_t>(i) * dimension;
-    std::int64_t sum = 0;
-    for (int k = 0; k < dimension; ++k) {
-      const std::int64_t diff = std::int64_t{xq[k]} - m[k];
-      sum += diff * diff * std::int64_t{w[k]};
-    }
-    quadratic[i] = sum;
-  }
+  quadratic_forms_of(xq, means, weights, dimension, states, quadratic);
 }
 
 #endif
