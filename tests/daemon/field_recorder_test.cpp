@@ -5,6 +5,7 @@
 #include "daemon/console/record_command.hpp"
 #include "daemon/daemon_setup.hpp"
 #include "formats/recording.hpp"
+#include "tests/test_time_scale.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -44,7 +45,8 @@ drivers::CameraFrame frame_of(int index, int camera, drivers::PixelFormat format
 }
 
 bool wait_until(const std::function<bool()>& done) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto deadline =
+      std::chrono::steady_clock::now() + handgrid::test::scaled(std::chrono::seconds(60));
   while (!done()) {
     if (std::chrono::steady_clock::now() > deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -179,9 +181,10 @@ TEST(FieldRecorder, ConsoleRecordsTheReplayAfterUnlock) {
   running.pipeline->start();
   const std::string started = console.execute("record start").text;
   ASSERT_EQ(started.rfind("recording to ", 0), 0u) << started;
-  // Two seconds of the 60 fps replay written.
+  // A fifth of a second of the 60 fps replay written: enough pairs to check the steps between
+  // them, few enough for the JPEG encoder under an emulator (each pair is two encodes).
   ASSERT_TRUE(
-      wait_until([&] { return running.pipeline->recorder()->status().pairs_written >= 120; }));
+      wait_until([&] { return running.pipeline->recorder()->status().pairs_written >= 12; }));
   const std::string stopped = console.execute("record stop").text;
   running.pipeline->stop();
   EXPECT_EQ(stopped.rfind("recorded ", 0), 0u) << stopped;
