@@ -25,4 +25,44 @@ std::filesystem::path default_grammar_file() { return share_dir() / "tower-task.
 
 std::filesystem::path default_model_file() { return share_dir() / "tower-task.model.yaml"; }
 
+void add_training_options(CommandLine& cli) {
+  cli.option("states", "N", "states per action HMM", "6")
+      .option("variance-floor", "V", "variance floor in normalised feature units", "0.2")
+      .option("smoothing", "H", "half-width in frames of the smoothing before each difference", "2")
+      .option("context-min", "N",
+              "variant models per predecessor action seen before at least N segments (0: none)",
+              "0")
+      .option("duration-floor", "F",
+              "shortest duration of each action as a fraction of its 10th-percentile "
+              "segment (0: off)",
+              "0")
+      .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
+      .flag("no-zone-dwell",
+            "leave out the per-zone seconds since the palm entered it (the paper's features)")
+      .option("zone-dwell-cap", "S", "most seconds the zone-dwell features count", "10")
+      .flag("other-hand", "each hand's HMMs also see the other hand's features (as the paper)")
+      .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
+              default_grammar_file().string());
+}
+
+recognition::HmmTrainingOptions training_options_from(const CommandLine& cli) {
+  recognition::HmmTrainingOptions options;
+  options.states = static_cast<int>(cli.get_int("states", 2, 30));
+  options.variance_floor = cli.get_double("variance-floor", 1e-3, 10.0);
+  options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
+  options.duration_floor = cli.get_double("duration-floor", 0.0, 1.0);
+  options.max_states = static_cast<int>(cli.get_int("max-states", 2, 200));
+  return options;
+}
+
+recognition::FeatureDefinition feature_definition_from(const CommandLine& cli, double fps) {
+  recognition::FeatureDefinition features = recognition::default_feature_definition();
+  features.fps = fps;
+  features.smoothing_half_width = static_cast<int>(cli.get_int("smoothing", 0, 30));
+  features.zone_dwell = !cli.get_flag("no-zone-dwell");
+  features.zone_dwell_cap_s = cli.get_double("zone-dwell-cap", 0.1, 60.0);
+  features.other_hand = cli.get_flag("other-hand");
+  return features;
+}
+
 }  // namespace handgrid::cli

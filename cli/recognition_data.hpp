@@ -2,7 +2,9 @@
 // the defaults `train`, `evaluate` and `decode` share.
 #pragma once
 
+#include "algorithms/recognition/feature_definition.hpp"
 #include "algorithms/recognition/recogniser_training.hpp"
+#include "base/command_line.hpp"
 #include "formats/trajectory_dataset.hpp"
 
 #include <filesystem>
@@ -18,5 +20,12 @@ recognition::LabelledSequence labelled_sequence(const formats::TrajectorySequenc
 std::filesystem::path default_grammar_file();
 // <share>/handgrid/tower-task.model.yaml, trained by the build (cli/CMakeLists.txt).
 std::filesystem::path default_model_file();
+
+// The model and feature options `train` and `evaluate` both take, declared once so that a model
+// evaluated is a model `train` can make.
+void add_training_options(CommandLine& cli);
+recognition::HmmTrainingOptions training_options_from(const CommandLine& cli);
+// The default feature definition at the dataset's `fps`, changed by those options.
+recognition::FeatureDefinition feature_definition_from(const CommandLine& cli, double fps);
 
 }  // namespace handgrid::cli
