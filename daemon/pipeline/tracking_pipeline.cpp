@@ -341,6 +341,16 @@ void TrackingPipeline::tracking_loop() {
       quiet[camera] = lost && silent(camera, now_us, options_.camera_lost_after_us);
       returning[camera] = lost && !quiet[camera];
     }
+    // With both cameras lost, a camera delivering again cannot pair with its silent partner: it
+    // is tracked alone instead, or one hiccup of both would stop tracking for good.
+    for (std::size_t camera = 0; camera < cameras_.size(); ++camera) {
+      if (!returning[camera] || !quiet[1 - camera]) continue;
+      watches_[camera]->lost = false;
+      returning[camera] = false;
+      std::cerr << "handgridd: camera cam" << camera << " (" << cameras_[camera]->name()
+                << ") delivers again; tracking on it alone until cam" << 1 - camera
+                << " pairs again" << std::endl;
+    }
     // Take a frame from each camera the pairer holds nothing of: the side that is behind. A
     // silent camera is only looked at, never waited for, so its partner's frames keep moving; a
     // returning one is waited for, and its partner keeps a second frame, so that a returning

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -83,6 +84,57 @@ TEST(CameraReopen, ALostCameraIsReopenedWithBackOffAndTrackingResumes) {
   EXPECT_GT(snapshot.single_camera_sets, 5u);
   EXPECT_EQ(snapshot.pairs_processed - snapshot.single_camera_sets, 5u);
   EXPECT_EQ(snapshot.cameras_in_set, 2);
+}
+
+// A live camera silent (no frame, still open) for `silent_for`, then delivering like FlakyCamera.
+class LateCamera : public drivers::Camera {
+ public:
+  explicit LateCamera(std::chrono::milliseconds silent_for) : silent_for_(silent_for) {}
+  std::string name() const override { return "late"; }
+  void start() override { started_ = std::chrono::steady_clock::now(); }
+  void stop() override {}
+  drivers::CaptureStatus next(drivers::CameraFrame& out,
+                              std::chrono::milliseconds timeout) override {
+    if (std::chrono::steady_clock::now() < started_ + silent_for_) {
+      std::this_thread::sleep_for(std::min(timeout, 20ms));
+      return drivers::CaptureStatus::timeout;
+    }
+    std::this_thread::sleep_for(33ms);
+    out.image = cv::Mat::zeros(480, 640, CV_8UC3);
+    out.t_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                   std::chrono::steady_clock::now().time_since_epoch())
+                   .count();
+    out.sequence = sequence_++;
+    return drivers::CaptureStatus::frame;
+  }
+
+ private:
+  const std::chrono::milliseconds silent_for_;
+  std::chrono::steady_clock::time_point started_;
+  std::int64_t sequence_ = 0;
+};
+
+// Both cameras lost (one failed for good, the other silent past the start-up grace), then one
+// delivers again: nothing can pair, so its frames are tracked alone.
+TEST(CameraReopen, WithBothLostTheCameraThatDeliversAgainIsTrackedAlone) {
+  std::vector<std::unique_ptr<drivers::Camera>> cameras;
+  cameras.push_back(std::make_unique<LateCamera>(3s));  // beyond the 2 s first-frame grace
+  cameras.push_back(std::make_unique<FlakyCamera>(1'000'000));
+  TrackingPipeline pipeline(std::move(cameras), two_cameras(), tracker::TrackerConfig{},
+                            PipelineOptions{});
+  pipeline.start();
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (pipeline.snapshot().single_camera_sets < 10 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  const auto health = pipeline.camera_health();
+  pipeline.stop();
+  EXPECT_GE(pipeline.snapshot().single_camera_sets, 10u) << "cam0 was never tracked alone";
+  EXPECT_EQ(pipeline.snapshot().cameras_in_set, 1);
+  ASSERT_EQ(health.size(), 2u);
+  EXPECT_NE(health[0].state, drivers::CameraState::lost);
+  EXPECT_EQ(health[1].state, drivers::CameraState::lost);
 }
 
 }  // namespace

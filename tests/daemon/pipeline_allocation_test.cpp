@@ -60,6 +60,9 @@ TEST(PipelineAllocation, NoHeapAllocationPerOneCameraFrameSetInSteadyState) {
   config.recognition_model = kShare / "tower-task.model.yaml";
   config.replay_hold_after_frames = 60;
   config.replay_hold_camera = 1;
+  // Long enough that cam0 starved of CPU on a loaded machine is not taken for lost as well: a
+  // camera's loss and return log a line, which allocates.
+  config.camera_lost_after_us = 2'000'000;
   RunningPipeline running = make_pipeline(config, {});
   ASSERT_TRUE(running.recognising) << running.description;
   TrackingPipeline& pipeline = *running.pipeline;
