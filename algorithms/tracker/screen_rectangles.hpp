@@ -27,6 +27,24 @@ std::optional<ScreenRectangle> project_hand_cube(const CameraCalibration& camera
                                                  const cv::Vec3d& centre_m, double side_m,
                                                  cv::Size full_size_px, int level);
 
+// project_hand_cube for one camera, side and level, equal to it bit for bit: the scale factors are
+// worked out once, each corner is moved to camera coordinates once (the definition does it twice,
+// for the depth test and the projection) and no call leaves this function. The sub-cell
+// refinement projects a few thousand cubes per frame pair.
+class HandCubeProjection {
+ public:
+  HandCubeProjection(const CameraCalibration& camera, double side_m, cv::Size full_size_px,
+                     int level);
+  std::optional<ScreenRectangle> operator()(const cv::Vec3d& centre_m) const;
+
+ private:
+  CameraCalibration camera_;
+  double half_m_;
+  cv::Size size_px_;  // at level
+  double scale_x_;
+  double scale_y_;
+};
+
 class ScreenRectangles {
  public:
   // Projects the 8 corners of a hand cube centred on each cell and keeps their bounding box, in

@@ -27,16 +27,17 @@ std::vector<cv::Vec3d> lattice(double radius_m, double step_m) {
 SubCellRefinement::SubCellRefinement(const RigCalibration& rig, const GridSpec& grid,
                                      int scale_level, int min_cameras_seeing,
                                      const SubCellRefinementConfig& config)
-    : cameras_(rig.cameras),
-      full_size_px_(rig.image_width, rig.image_height),
-      hand_cube_m_(grid.hand_cube_m),
-      scale_level_(scale_level),
-      min_cameras_seeing_(std::min<int>(min_cameras_seeing, static_cast<int>(rig.cameras.size()))),
+    : min_cameras_seeing_(std::min<int>(min_cameras_seeing, static_cast<int>(rig.cameras.size()))),
       config_(config),
       search_offsets_m_(lattice(config.search_radius_m, config.search_step_m)),
       fine_offsets_m_(lattice(config.fine_radius_m, config.fine_step_m)),
       search_likelihood_(search_offsets_m_.size()),
       fine_likelihood_(fine_offsets_m_.size()) {
+  const cv::Size full_size_px(rig.image_width, rig.image_height);
+  projections_.reserve(rig.cameras.size());
+  for (const CameraCalibration& camera : rig.cameras) {
+    projections_.emplace_back(camera, grid.hand_cube_m, full_size_px, scale_level);
+  }
   // A palm centre cannot be below the desk or far outside the volume; without this limit the
   // search can follow a camera ray through the hand down under the desk top.
   reachable_ = grid;
@@ -50,12 +51,15 @@ float SubCellRefinement::likelihood_at(const cv::Vec3d& centre_m,
                                        const std::vector<cv::Mat>& mask_integrals) const {
   float product = 1.f;
   int seeing = 0;
-  for (std::size_t c = 0; c < cameras_.size(); ++c) {
-    const auto r =
-        project_hand_cube(cameras_[c], centre_m, hand_cube_m_, full_size_px_, scale_level_);
+  for (std::size_t c = 0; c < projections_.size(); ++c) {
+    const auto r = projections_[c](centre_m);
     if (!r) continue;
     ++seeing;
-    product *= static_cast<float>(skin_pixel_count(mask_integrals[c], *r)) / r->area_px;
+    const int skin_px = skin_pixel_count(mask_integrals[c], *r);
+    // No skin in one view makes the product 0 whatever the others see: the rest of the cubes
+    // need not be projected.
+    if (skin_px == 0) return 0.f;
+    product *= static_cast<float>(skin_px) / r->area_px;
   }
   return seeing >= min_cameras_seeing_ && seeing > 0 ? product : 0.f;
 }

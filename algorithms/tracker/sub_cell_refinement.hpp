@@ -4,6 +4,7 @@
 
 #include "algorithms/geometry/camera_model.hpp"
 #include "algorithms/tracker/grid_spec.hpp"
+#include "algorithms/tracker/screen_rectangles.hpp"
 
 #include <opencv2/core.hpp>
 
@@ -57,14 +58,11 @@ class SubCellRefinement {
                      const std::optional<cv::Vec3d>& other_hand_m = std::nullopt);
 
  private:
-  std::vector<CameraCalibration> cameras_;
-  cv::Size full_size_px_;
-  double hand_cube_m_;
-  int scale_level_;
   int min_cameras_seeing_;
   SubCellRefinementConfig config_;
   std::vector<cv::Vec3d> search_offsets_m_;  // lattice points relative to the lattice centre
   std::vector<cv::Vec3d> fine_offsets_m_;
+  std::vector<HandCubeProjection> projections_;  // one per camera
   GridSpec reachable_;
   std::vector<float> search_likelihood_;  // per coarse lattice point, reused across calls
   std::vector<float> fine_likelihood_;    // per fine lattice point, reused across calls

@@ -7,5 +7,6 @@ handgrid_add_test(handgrid_simd_rows_tests
     neon_rows_test.cpp
     integer_kernels_test.cpp
     emission_scores_test.cpp
+    hand_cube_projection_test.cpp
   LIBS handgrid_tracker handgrid_recognition
 )
