@@ -31,27 +31,52 @@ void halve_bgr(const cv::Mat& bgr, cv::Mat& half) {
   }
 }
 
-#if !defined(__x86_64__)
+namespace {
+
+bool row_is_empty(const std::uint8_t* row, int width) {
+  std::uint8_t any = 0;
+  for (int x = 0; x < width; ++x) any |= row[x];
+  return any == 0;
+}
+
+// The integral rows of image rows [first, last) into integral rows first + 1 .. last, given that
+// integral row `first` is zero (no pixel above `first`).
+void integral_band(const cv::Mat& image, int first, int last, cv::Mat& integral) {
+#if defined(__x86_64__)
+  // OpenCV's own integer integral is vectorised for x86 (3-4x the portable rows on the
+  // development machine) and writes into the sized view without allocating; its first row of
+  // zeros is integral row `first`.
+  cv::Mat band = integral.rowRange(first, last + 1);
+  const std::uint8_t* const data = band.data;
+  cv::integral(image.rowRange(first, last), band, CV_32S);
+  CV_Assert(band.data == data);
+#else
+  for (int y = first; y < last; ++y) {
+    integral_row(image.ptr<std::uint8_t>(y), image.cols, integral.ptr<std::int32_t>(y),
+                 integral.ptr<std::int32_t>(y + 1));
+  }
+#endif
+}
+
+}  // namespace
+
 void integral_u8(const cv::Mat& image, cv::Mat& integral) {
   CV_Assert(image.type() == CV_8UC1);
   integral.create(image.rows + 1, image.cols + 1, CV_32S);
   CV_Assert(integral.isContinuous());
-  std::int32_t* first = integral.ptr<std::int32_t>(0);
-  std::fill(first, first + integral.cols, 0);
-  for (int y = 0; y < image.rows; ++y) {
-    integral_row(image.ptr<std::uint8_t>(y), image.cols, integral.ptr<std::int32_t>(y),
-                 integral.ptr<std::int32_t>(y + 1));
+  // A skin mask is mostly empty: above its first skin row the integral is zero, below its last
+  // one each row repeats the one above, and neither needs the prefix sums.
+  int first = 0, last = image.rows;
+  while (first < last && row_is_empty(image.ptr<std::uint8_t>(first), image.cols)) ++first;
+  while (last > first && row_is_empty(image.ptr<std::uint8_t>(last - 1), image.cols)) --last;
+  std::int32_t* const top = integral.ptr<std::int32_t>(0);
+  std::fill(top, top + static_cast<std::size_t>(first + 1) * integral.cols, 0);
+  if (last > first) integral_band(image, first, last, integral);
+  const std::int32_t* const band_end = integral.ptr<std::int32_t>(last);
+  for (int y = last + 1; y <= image.rows; ++y) {
+    std::copy(band_end, band_end + integral.cols, integral.ptr<std::int32_t>(y));
   }
 }
-#else
-// OpenCV's own integer integral is vectorised for x86 (3-4x the portable rows on the development
-// machine) and allocation-free into a sized output.
-void integral_u8(const cv::Mat& image, cv::Mat& integral) {
-  CV_Assert(image.type() == CV_8UC1);
-  cv::integral(image, integral, CV_32S);
-  CV_Assert(integral.isContinuous());
-}
-#endif
 
 RectangleCorners rectangle_corners(int x0, int y0, int x1, int y1, int integral_cols) {
   return {y0 * integral_cols + x0, y0 * integral_cols + x1, y1 * integral_cols + x0,

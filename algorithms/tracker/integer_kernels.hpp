@@ -25,8 +25,9 @@ void integral_row(const std::uint8_t* pixels, int width, const std::int32_t* abo
                   std::int32_t* out);
 
 // The integral image of a CV_8UC1 image: (rows + 1) x (cols + 1) CV_32S, continuous, equal to
-// cv::integral(image, integral, CV_32S). `integral` is reused when sized. On x86-64 it is
-// cv::integral itself, which OpenCV vectorises there; elsewhere it runs integral_row.
+// cv::integral(image, integral, CV_32S). `integral` is reused when sized. The empty rows above
+// the first and below the last non-zero row are filled and copied; the rows between them are
+// cv::integral on x86-64, which OpenCV vectorises there, and integral_row elsewhere.
 void integral_u8(const cv::Mat& image, cv::Mat& integral);
 
 // A rectangle [x0, x1) x [y0, y1) as the element offsets of its four corners in a continuous

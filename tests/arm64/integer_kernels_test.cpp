@@ -73,6 +73,18 @@ TEST(IntegerKernels, IntegralImagesEqualOpenCVs) {
     images.push_back(simulated_mask(camera));
     ASSERT_GT(cv::countNonZero(images.back()), 100);
   }
+  // Empty rows above, below and inside the skin rows, which integral_u8 fills or copies instead
+  // of summing: an empty mask, skin in the first or the last row only, and a band with gaps.
+  images.push_back(cv::Mat::zeros(240, 320, CV_8U));
+  for (const std::vector<int>& skin_rows :
+       {std::vector<int>{0}, {239}, {0, 239}, {57, 58, 61, 90}, {1, 120, 238}}) {
+    cv::Mat banded = cv::Mat::zeros(240, 320, CV_8U);
+    for (const int y : skin_rows) {
+      for (int x = 0; x < 320; ++x) banded.at<std::uint8_t>(y, x) = (rng() % 3 == 0) ? 255 : 0;
+      banded.at<std::uint8_t>(y, static_cast<int>(rng() % 320)) = 255;
+    }
+    images.push_back(banded);
+  }
   for (const cv::Mat& image : images) {
     cv::Mat ours, opencv;
     integral_u8(image, ours);
