@@ -69,11 +69,30 @@ namespace {
 
 constexpr int kStep_px = 8;
 
-// Eight pixels' decisions; channel(j, k) gives channel k of pixel j's mean.
-template <class Channel>
-void look_up(const SkinCells& table, std::uint8_t* mask, Channel channel) {
-  for (int j = 0; j < kStep_px; ++j)
-    mask[j] = skin_of(table, channel(j, 0), channel(j, 1), channel(j, 2));
+// Eight pixels' decisions from their colour channels. The brick index and bit of each pixel are
+// formed in vector lanes, as colour_brick << 6 | brick_bit; only the word read (NEON has no
+// gather) and the bit test stay scalar.
+void look_up(const SkinCells& table, uint8x8_t c0, uint8x8_t c1, uint8x8_t c2, std::uint8_t* mask) {
+  const uint8x8_t bit = vand_u8(vsli_n_u8(c0, vsli_n_u8(c1, c2, 2), 2), vdup_n_u8(63));
+  const uint16x8_t low = vorrq_u16(vshll_n_u8(vshr_n_u8(c0, 2), 6), vmovl_u8(bit));
+  const uint16x8_t high = vorrq_u16(vmovl_u8(vshr_n_u8(c1, 2)), vshll_n_u8(vshr_n_u8(c2, 2), 6));
+  std::uint32_t indices[kStep_px];
+  vst1q_u32(indices, vorrq_u32(vmovl_u16(vget_low_u16(low)), vshll_n_u16(vget_low_u16(high), 12)));
+  vst1q_u32(indices + 4,
+            vorrq_u32(vmovl_u16(vget_high_u16(low)), vshll_n_u16(vget_high_u16(high), 12)));
+  for (int j = 0; j < kStep_px; ++j) {
+    const std::uint32_t i = indices[j];
+    mask[j] = static_cast<std::uint8_t>(0u - ((table.bricks[i >> 6] >> (i & 63)) & 1u));
+  }
+}
+
+// Whether any of eight BGR means passes red_chroma_gate. Where red is not the largest channel
+// the wrapped difference does not matter: that lane fails already.
+bool any_passes_red_chroma_gate(uint8x8_t b, uint8x8_t g, uint8x8_t r) {
+  const uint8x8_t red_largest = vand_u8(vcge_u8(r, g), vcge_u8(r, b));
+  const uint16x8_t chroma_x8 = vshll_n_u8(vsub_u8(r, vmin_u8(g, b)), 3);
+  const uint8x8_t chromatic = vmovn_u16(vcgeq_u16(chroma_x8, vmovl_u8(r)));
+  return vget_lane_u64(vreinterpret_u64_u8(vand_u8(red_largest, chromatic)), 0) != 0;
 }
 
 }  // namespace
@@ -87,9 +106,11 @@ void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width
     for (int k = 0; k < 3; ++k) {
       c[k] = vrshrn_n_u16(vaddq_u16(vpaddlq_u8(t.val[k]), vpaddlq_u8(b.val[k])), 2);
     }
-    std::uint8_t means[3][8];
-    for (int k = 0; k < 3; ++k) vst1_u8(means[k], c[k]);
-    look_up(table, mask + x, [&](int j, int k) { return means[k][j]; });
+    if (table.red_chroma_gate && !any_passes_red_chroma_gate(c[0], c[1], c[2])) {
+      vst1_u8(mask + x, vdup_n_u8(0));
+      continue;
+    }
+    look_up(table, c[0], c[1], c[2], mask + x);
   }
   scalar::skin_row_bgr(top + 6 * x, bottom + 6 * x, width - x, table, mask + x);
 }
@@ -102,11 +123,7 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
     const uint8x8_t y =
         vrshrn_n_u16(vaddq_u16(vaddl_u8(t.val[0], t.val[2]), vaddl_u8(b.val[0], b.val[2])), 2);
     const uint8x8_t u = vrhadd_u8(t.val[1], b.val[1]), v = vrhadd_u8(t.val[3], b.val[3]);
-    std::uint8_t means[3][8];
-    vst1_u8(means[0], y);
-    vst1_u8(means[1], u);
-    vst1_u8(means[2], v);
-    look_up(table, mask + x, [&](int j, int k) { return means[k][j]; });
+    look_up(table, y, u, v, mask + x);
   }
   scalar::skin_row_yuyv(top + 4 * x, bottom + 4 * x, width - x, table, mask + x);
 }
@@ -118,10 +135,7 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
     const uint8x8x2_t t = vld2_u8(y_top + 2 * x), b = vld2_u8(y_bottom + 2 * x);
     const uint8x8_t y =
         vrshrn_n_u16(vaddq_u16(vaddl_u8(t.val[0], t.val[1]), vaddl_u8(b.val[0], b.val[1])), 2);
-    std::uint8_t y_means[8];
-    vst1_u8(y_means, y);
-    look_up(table, mask + x,
-            [&](int j, int k) { return k == 0 ? y_means[j] : (k == 1 ? u : v)[x + j]; });
+    look_up(table, y, vld1_u8(u + x), vld1_u8(v + x), mask + x);
   }
   scalar::skin_row_i420(y_top + 2 * x, y_bottom + 2 * x, u + x, v + x, width - x, table, mask + x);
 }

@@ -29,6 +29,24 @@ std::vector<std::uint64_t> random_colour_bits(std::mt19937& rng) {
 // The random table without the red-chroma gate, which holds only for tables of real skin.
 SkinCells all_mixed(const std::vector<std::uint64_t>& bricks) { return {bricks.data()}; }
 
+// The random bits kept only for colours that pass red_chroma_gate, so the gate holds and the
+// vector BGR rows may decide whole blocks without the table.
+std::vector<std::uint64_t> gated_colour_bits(std::mt19937& rng) {
+  std::vector<std::uint64_t> bricks = random_colour_bits(rng);
+  for (int c0 = 0; c0 < 256; ++c0) {
+    for (int c1 = 0; c1 < 256; ++c1) {
+      for (int c2 = 0; c2 < 256; ++c2) {
+        const auto b = static_cast<std::uint8_t>(c0), g = static_cast<std::uint8_t>(c1),
+                   r = static_cast<std::uint8_t>(c2);
+        if (!red_chroma_gate(b, g, r)) {
+          bricks[colour_brick(b, g, r)] &= ~(std::uint64_t{1} << brick_bit(b, g, r));
+        }
+      }
+    }
+  }
+  return bricks;
+}
+
 struct Rows {
   std::vector<std::uint8_t> top, bottom, u, v;
   explicit Rows(int width) : top(6 * width), bottom(6 * width), u(width), v(width) {}
@@ -95,6 +113,35 @@ TEST(SimdRows, ExtremeAndHalfwayValuesRoundAsTheScalarRows) {
   expect_vector_equals_scalar(saturated, kWidth, all_mixed(colours), "all 255");
 }
 
+TEST(SimdRows, GatedBgrRowsEqualTheScalarRows) {
+  // Colours around the gate's edges (red equal to another channel, chroma exactly an eighth of
+  // red), so blocks mix passing and failing pixels, and all-grey blocks the gate rejects whole.
+  std::mt19937 rng(23);
+  const std::vector<std::uint64_t> colours = gated_colour_bits(rng);
+  SkinCells table{colours.data()};
+  table.red_chroma_gate = true;
+  for (int width = 1; width <= 41; ++width) {
+    for (int pattern = 0; pattern < 20; ++pattern) {
+      Rows rows(width);
+      for (int p = 0; p < 2 * width; ++p) {
+        const auto red = static_cast<std::uint8_t>(rng());
+        const auto low = static_cast<std::uint8_t>(red - red / 8 + static_cast<int>(rng() % 3) - 1);
+        const std::array<std::uint8_t, 3> near_edge{low, red, static_cast<std::uint8_t>(rng())};
+        for (auto* row : {&rows.top, &rows.bottom}) {
+          for (int k = 0; k < 3; ++k) {
+            const bool grey = pattern % 4 == 0;
+            (*row)[3 * p + k] = grey ? red : near_edge[rng() % 3];
+          }
+        }
+      }
+      std::vector<std::uint8_t> vector(width, 7), scalar_mask(width, 9);
+      skin_row_bgr(rows.top.data(), rows.bottom.data(), width, table, vector.data());
+      scalar::skin_row_bgr(rows.top.data(), rows.bottom.data(), width, table, scalar_mask.data());
+      ASSERT_EQ(vector, scalar_mask) << "width " << width << ", pattern " << pattern;
+    }
+  }
+}
+
 // The simulated scene at the camera's size, blurred and noisy like a sensor picture.
 cv::Mat simulated_frame(const CameraCalibration& camera) {
   cv::Mat image = test::render_cubes(
@@ -112,6 +159,9 @@ TEST(SimdRows, SimulatedFramesEqualTheScalarRows) {
   const std::vector<std::uint64_t> colours = random_colour_bits(rng);
   const SkinCells bgr_table = all_mixed(colours);
   const SkinCells yuv_table = all_mixed(colours);
+  const std::vector<std::uint64_t> gated_colours = gated_colour_bits(rng);
+  SkinCells gated_table{gated_colours.data()};
+  gated_table.red_chroma_gate = true;
   std::array<int, 256> pixels_of_answer{};
   for (const CameraCalibration& camera : test::front_and_side_rig().cameras) {
     const cv::Mat bgr = simulated_frame(camera);
@@ -141,6 +191,10 @@ TEST(SimdRows, SimulatedFramesEqualTheScalarRows) {
                            scalar_mask.data());
       ASSERT_EQ(vector, scalar_mask) << "BGR " << row;
       for (const std::uint8_t answer : scalar_mask) ++pixels_of_answer[answer];
+      skin_row_bgr(bgr.ptr(2 * y), bgr.ptr(2 * y + 1), half_w, gated_table, vector.data());
+      scalar::skin_row_bgr(bgr.ptr(2 * y), bgr.ptr(2 * y + 1), half_w, gated_table,
+                           scalar_mask.data());
+      ASSERT_EQ(vector, scalar_mask) << "gated BGR " << row;
       skin_row_yuyv(yuyv.ptr(2 * y), yuyv.ptr(2 * y + 1), half_w, yuv_table, vector.data());
       scalar::skin_row_yuyv(yuyv.ptr(2 * y), yuyv.ptr(2 * y + 1), half_w, yuv_table,
                             scalar_mask.data());
