@@ -62,11 +62,14 @@ void OccupancyLikelihoodQ16::compute(const ScreenRectangles& rectangles,
   }
   const int needed = std::min(min_cameras_seeing_, present_camera_count(masks));
   likelihood_q16.resize(static_cast<std::size_t>(cells));
+  // Asked once per camera, not once per cell: cv::Mat::empty is not inlined.
+  present_.resize(masks.size());
+  for (std::size_t c = 0; c < masks.size(); ++c) present_[c] = !masks[c].empty();
   for (int cell = 0; cell < cells; ++cell) {
     std::uint64_t product = kOneQ16;
     int seeing = 0;
     for (int c = 0; c < cameras; ++c) {
-      if (masks[static_cast<std::size_t>(c)].empty()) continue;
+      if (!present_[static_cast<std::size_t>(c)]) continue;
       if (!rectangles.at(c, cell).visible()) continue;
       ++seeing;
       const std::uint64_t fraction_q16 = fractions_q16_[static_cast<std::size_t>(c) * cells + cell];

@@ -41,6 +41,7 @@ class OccupancyLikelihoodQ16 {
   std::vector<RectangleCorners> corners_;
   std::vector<std::uint64_t> reciprocals_;
   std::vector<std::uint32_t> fractions_q16_;  // camera-major, rewritten by every compute
+  std::vector<std::uint8_t> present_;         // per camera: a mask in this compute's frame set
 };
 
 }  // namespace handgrid::tracker
