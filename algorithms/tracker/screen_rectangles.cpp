@@ -77,11 +77,25 @@ std::optional<ScreenRectangle> HandCubeProjection::operator()(const cv::Vec3d& c
   // roundings (and, where the compiler fuses multiply-adds, the same fusions).
   const double k1 = camera.D[0], k2 = camera.D[1], p1 = camera.D[2], p2 = camera.D[3],
                k3 = camera.D[4];
+  // A corner's coordinates take two values per axis, so the partial sums of R * p (cv::Matx
+  // sums 0 + R(i, 0) * x + R(i, 1) * y + R(i, 2) * z, in that order) are shared between corners:
+  // each is the same operation on the same operands as in to_camera.
+  double axis[3][2];
+  for (int k = 0; k < 3; ++k) {
+    axis[k][0] = centre_m[k] + -half;
+    axis[k][1] = centre_m[k] + half;
+  }
+  double sum_xy[3][4];
+  for (int i = 0; i < 3; ++i) {
+    for (int a = 0; a < 2; ++a) {
+      const double sum_x = 0.0 + camera.R(i, 0) * axis[0][a];
+      for (int b = 0; b < 2; ++b) sum_xy[i][a | b << 1] = sum_x + camera.R(i, 1) * axis[1][b];
+    }
+  }
   for (int corner = 0; corner < 8; ++corner) {
-    const cv::Vec3d p =
-        centre_m + cv::Vec3d((corner & 1) ? half : -half, (corner & 2) ? half : -half,
-                             (corner & 4) ? half : -half);
-    const cv::Vec3d c = camera.R * p + camera.t;
+    const double z = axis[2][corner >> 2];
+    cv::Vec3d c;
+    for (int i = 0; i < 3; ++i) c[i] = (sum_xy[i][corner & 3] + camera.R(i, 2) * z) + camera.t[i];
     if (c[2] < kMinDepth_m) return std::nullopt;
     const double x = c[0] / c[2];
     const double y = c[1] / c[2];
