@@ -40,6 +40,8 @@ void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
   out << YAML::Key << "right_zones" << YAML::Value << YAML::Flow << f.right_zones;
   out << YAML::Key << "zone_dwell" << YAML::Value << f.zone_dwell;
   out << YAML::Key << "zone_dwell_cap_s" << YAML::Value << f.zone_dwell_cap_s;
+  out << YAML::Key << "zone_rise" << YAML::Value << f.zone_rise;
+  out << YAML::Key << "zone_rise_smoothing_s" << YAML::Value << f.zone_rise_smoothing_s;
   out << YAML::Key << "other_hand" << YAML::Value << f.other_hand;
   out << YAML::Key << "dimensions" << YAML::Value << YAML::Flow << f.dimension_names();
   out << YAML::EndMap;
@@ -150,6 +152,20 @@ void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
   }
   if (features.has("zone_dwell_cap_s")) {
     m.features.zone_dwell_cap_s = number(features, "zone_dwell_cap_s", "seconds");
+  }
+  // Optional: models written before the rise features existed have none.
+  if (features.has("zone_rise")) {
+    const YAML::Node flag = features.required("zone_rise", "true or false");
+    const std::string text = yaml_scalar(flag, "zone_rise", root.file(), "true or false");
+    if (text != "true" && text != "false") features.fail(flag, "zone_rise is not true or false");
+    m.features.zone_rise = text == "true";
+  }
+  if (features.has("zone_rise_smoothing_s")) {
+    m.features.zone_rise_smoothing_s = number(features, "zone_rise_smoothing_s", "seconds");
+    if (m.features.zone_rise_smoothing_s < 0.0) {
+      features.fail(features.required("zone_rise_smoothing_s", "seconds"),
+                    "zone_rise_smoothing_s is negative");
+    }
   }
   // Optional: models written before it existed let both hands see the whole vector.
   m.features.other_hand = true;

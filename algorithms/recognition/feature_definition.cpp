@@ -20,6 +20,9 @@ std::vector<std::string> FeatureDefinition::dimension_names() const {
     if (zone_dwell) {
       for (const std::string& z : zones(hand)) names.push_back(prefix + "seconds_in_" + z);
     }
+    if (zone_rise) {
+      for (const std::string& z : zones(hand)) names.push_back(prefix + "rise_in_" + z);
+    }
   }
   return names;
 }

@@ -53,9 +53,17 @@ struct FeatureDefinition {
   // tower (placing) from one that has hovered there for a while (idle).
   bool zone_dwell = false;
   double zone_dwell_cap_s = 3.0;
+  // Beyond the paper: per zone also the metres the palm is above the lowest point it reached
+  // since it entered the zone (0 outside), its height smoothed causally with the time constant
+  // zone_rise_smoothing_s. A hand placing is at or near its lowest point; the hover after it has
+  // risen a few centimetres. Causal like the dwell clock, and independent of where the workspace
+  // stands or how high the tower has grown.
+  bool zone_rise = false;
+  double zone_rise_smoothing_s = 0.05;
 
   int hand_dimension(HandSide hand) const {
-    return kKinematicDimensions + static_cast<int>(zones(hand).size()) * (zone_dwell ? 2 : 1);
+    return kKinematicDimensions +
+           static_cast<int>(zones(hand).size()) * (1 + (zone_dwell ? 1 : 0) + (zone_rise ? 1 : 0));
   }
   // The left hand's block, then the right hand's.
   int dimension() const { return hand_dimension(HandSide::left) + hand_dimension(HandSide::right); }

@@ -1,6 +1,7 @@
 #include "algorithms/recognition/hand_features.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace handgrid::recognition {
@@ -13,12 +14,33 @@ HandFeatureStream::HandFeatureStream(const FeatureDefinition& definition, HandSi
       fps_(definition.fps),
       zones_(std::move(zones)),
       frames_in_zone_(zones_.size(), 0.0),
+      zone_rise_(definition.zone_rise),
+      rise_keep_(definition.zone_rise_smoothing_s > 0.0
+                     ? std::exp(-1.0 / (definition.fps * definition.zone_rise_smoothing_s))
+                     : 0.0),
+      lowest_z_in_zone_m_(zones_.size()),
+      rise_in_zone_m_(zones_.size(), 0.0),
       bridge_(definition.max_bridged_gap),
       velocity_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)),
       acceleration_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)),
       jerk_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)) {
   if (zones_.size() != definition.zones(hand).size()) {
     throw std::invalid_argument("HandFeatureStream: one zone box per feature zone expected");
+  }
+}
+
+void HandFeatureStream::update_rise(const cv::Vec3d& p_m) {
+  smoothed_z_m_ =
+      smoothed_z_m_ ? rise_keep_ * *smoothed_z_m_ + (1.0 - rise_keep_) * p_m[2] : p_m[2];
+  for (std::size_t z = 0; z < zones_.size(); ++z) {
+    std::optional<double>& lowest = lowest_z_in_zone_m_[z];
+    if (!zones_[z].contains(p_m)) {
+      lowest.reset();
+      rise_in_zone_m_[z] = 0.0;
+      continue;
+    }
+    lowest = lowest ? std::min(*lowest, *smoothed_z_m_) : *smoothed_z_m_;
+    rise_in_zone_m_[z] = *smoothed_z_m_ - *lowest;
   }
 }
 
@@ -36,6 +58,8 @@ void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
           zones_[z].contains(p) ? std::min(frames_in_zone_[z] + 1.0, dwell_cap_frames_) : 0.0;
     }
     dwell_frames_.push_slot() = frames_in_zone_;
+    update_rise(p);
+    rises_m_.push_slot() = rise_in_zone_m_;
     velocity_.push(p, v);
   }
   if (finishing) velocity_.finish(v);
@@ -61,10 +85,15 @@ void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
       if (zone_dwell_) {
         f[9 + static_cast<int>(zones_.size() + z)] = dwell_frames_.front()[z] / fps_;
       }
+      if (zone_rise_) {
+        const int first = 9 + static_cast<int>(zones_.size()) * (zone_dwell_ ? 2 : 1);
+        f[first + static_cast<int>(z)] = rises_m_.front()[z];
+      }
     }
     out.push_back(f);
     positions_.pop_front();
     dwell_frames_.pop_front();
+    rises_m_.pop_front();
     velocities_.pop_front();
     accelerations_.pop_front();
   }

@@ -27,6 +27,7 @@ class HandFeatureStream {
 
  private:
   void drain(std::vector<FeatureVector>& out, bool finishing);
+  void update_rise(const cv::Vec3d& p_m);
 
   int dimension_;
   bool zone_dwell_;
@@ -34,6 +35,11 @@ class HandFeatureStream {
   double fps_;
   std::vector<ZoneBox> zones_;
   std::vector<double> frames_in_zone_;  // of the newest bridged position
+  bool zone_rise_;
+  double rise_keep_;  // weight of the previous smoothed height, exp(-1 / (fps · time constant))
+  std::optional<double> smoothed_z_m_;
+  std::vector<std::optional<double>> lowest_z_in_zone_m_;  // empty outside the zone
+  std::vector<double> rise_in_zone_m_;
   GapBridge bridge_;
   CentredFilter velocity_;
   CentredFilter acceleration_;
@@ -41,6 +47,7 @@ class HandFeatureStream {
   // Per frame not yet complete: bridged position, then velocity and acceleration when known.
   RingQueue<cv::Vec3d> positions_;
   RingQueue<std::vector<double>> dwell_frames_;
+  RingQueue<std::vector<double>> rises_m_;
   RingQueue<cv::Vec3d> velocities_;
   RingQueue<cv::Vec3d> accelerations_;
   // Each stage's output of the frame being pushed, kept so that their capacity is reused.
