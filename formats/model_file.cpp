@@ -40,6 +40,7 @@ void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
   out << YAML::Key << "right_zones" << YAML::Value << YAML::Flow << f.right_zones;
   out << YAML::Key << "zone_dwell" << YAML::Value << f.zone_dwell;
   out << YAML::Key << "zone_dwell_cap_s" << YAML::Value << f.zone_dwell_cap_s;
+  out << YAML::Key << "zone_dwell_start_at_cap" << YAML::Value << f.zone_dwell_start_at_cap;
   out << YAML::Key << "zone_rise" << YAML::Value << f.zone_rise;
   out << YAML::Key << "zone_rise_smoothing_s" << YAML::Value << f.zone_rise_smoothing_s;
   out << YAML::Key << "other_hand" << YAML::Value << f.other_hand;
@@ -135,6 +136,15 @@ std::vector<std::string> zone_names(const YamlMap& features, const std::string& 
   return names;
 }
 
+// An optional true/false field; absent, it keeps what models written before it existed meant.
+bool optional_flag(const YamlMap& map, const std::string& key, bool absent) {
+  if (!map.has(key)) return absent;
+  const YAML::Node flag = map.required(key, "true or false");
+  const std::string text = yaml_scalar(flag, key, map.file(), "true or false");
+  if (text != "true" && text != "false") map.fail(flag, key + " is not true or false");
+  return text == "true";
+}
+
 void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
   const YamlMap features(root.required("features", "the feature definition"), root.file(),
                          "features", kFeaturesExpected);
@@ -143,23 +153,12 @@ void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
   m.features.max_bridged_gap = features.positive_integer("max_bridged_gap", "frames");
   m.features.left_zones = zone_names(features, "left_zones");
   m.features.right_zones = zone_names(features, "right_zones");
-  // Optional: models written before the dwell features existed have none.
-  if (features.has("zone_dwell")) {
-    const YAML::Node flag = features.required("zone_dwell", "true or false");
-    const std::string text = yaml_scalar(flag, "zone_dwell", root.file(), "true or false");
-    if (text != "true" && text != "false") features.fail(flag, "zone_dwell is not true or false");
-    m.features.zone_dwell = text == "true";
-  }
+  m.features.zone_dwell = optional_flag(features, "zone_dwell", false);
   if (features.has("zone_dwell_cap_s")) {
     m.features.zone_dwell_cap_s = number(features, "zone_dwell_cap_s", "seconds");
   }
-  // Optional: models written before the rise features existed have none.
-  if (features.has("zone_rise")) {
-    const YAML::Node flag = features.required("zone_rise", "true or false");
-    const std::string text = yaml_scalar(flag, "zone_rise", root.file(), "true or false");
-    if (text != "true" && text != "false") features.fail(flag, "zone_rise is not true or false");
-    m.features.zone_rise = text == "true";
-  }
+  m.features.zone_dwell_start_at_cap = optional_flag(features, "zone_dwell_start_at_cap", false);
+  m.features.zone_rise = optional_flag(features, "zone_rise", false);
   if (features.has("zone_rise_smoothing_s")) {
     m.features.zone_rise_smoothing_s = number(features, "zone_rise_smoothing_s", "seconds");
     if (m.features.zone_rise_smoothing_s < 0.0) {
@@ -167,14 +166,7 @@ void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
                     "zone_rise_smoothing_s is negative");
     }
   }
-  // Optional: models written before it existed let both hands see the whole vector.
-  m.features.other_hand = true;
-  if (features.has("other_hand")) {
-    const YAML::Node flag = features.required("other_hand", "true or false");
-    const std::string text = yaml_scalar(flag, "other_hand", root.file(), "true or false");
-    if (text != "true" && text != "false") features.fail(flag, "other_hand is not true or false");
-    m.features.other_hand = text == "true";
-  }
+  m.features.other_hand = optional_flag(features, "other_hand", true);
   const int d = m.features.dimension();
   const YamlMap norm(root.required("normalisation", "{mean, scale}"), root.file(), "normalisation",
                      "{mean, scale}");

@@ -53,6 +53,10 @@ struct FeatureDefinition {
   // tower (placing) from one that has hovered there for a while (idle).
   bool zone_dwell = false;
   double zone_dwell_cap_s = 3.0;
+  // Whether a palm already inside a zone at its first position counts as having been there for
+  // zone_dwell_cap_s rather than as just arrived: a stream starts with the hand wherever the
+  // last one left it (between two towers, at the daemon's start), seldom in the middle of a step.
+  bool zone_dwell_start_at_cap = false;
   // Beyond the paper: per zone also the metres the palm is above the lowest point it reached
   // since it entered the zone (0 outside), its height smoothed causally with the time constant
   // zone_rise_smoothing_s. A hand placing is at or near its lowest point; the hover after it has

@@ -14,6 +14,7 @@ HandFeatureStream::HandFeatureStream(const FeatureDefinition& definition, HandSi
       fps_(definition.fps),
       zones_(std::move(zones)),
       frames_in_zone_(zones_.size(), 0.0),
+      dwell_start_at_cap_(definition.zone_dwell_start_at_cap),
       zone_rise_(definition.zone_rise),
       rise_keep_(definition.zone_rise_smoothing_s > 0.0
                      ? std::exp(-1.0 / (definition.fps * definition.zone_rise_smoothing_s))
@@ -53,9 +54,16 @@ void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
   j.clear();
   for (const cv::Vec3d& p : bridged_) {
     positions_.push_back(p);
+    const bool first = !seen_position_;
+    seen_position_ = true;
     for (std::size_t z = 0; z < zones_.size(); ++z) {
-      frames_in_zone_[z] =
-          zones_[z].contains(p) ? std::min(frames_in_zone_[z] + 1.0, dwell_cap_frames_) : 0.0;
+      if (!zones_[z].contains(p)) {
+        frames_in_zone_[z] = 0.0;
+      } else if (first && dwell_start_at_cap_) {
+        frames_in_zone_[z] = dwell_cap_frames_;
+      } else {
+        frames_in_zone_[z] = std::min(frames_in_zone_[z] + 1.0, dwell_cap_frames_);
+      }
     }
     dwell_frames_.push_slot() = frames_in_zone_;
     update_rise(p);

@@ -35,6 +35,8 @@ class HandFeatureStream {
   double fps_;
   std::vector<ZoneBox> zones_;
   std::vector<double> frames_in_zone_;  // of the newest bridged position
+  bool dwell_start_at_cap_;
+  bool seen_position_ = false;
   bool zone_rise_;
   double rise_keep_;  // weight of the previous smoothed height, exp(-1 / (fps · time constant))
   std::optional<double> smoothed_z_m_;

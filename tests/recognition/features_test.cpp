@@ -139,6 +139,72 @@ TEST(WorkflowFeatures, ZoneDwellCountsSecondsSinceEntering) {
   EXPECT_DOUBLE_EQ(f(13 + 9 + 3, 20), 0.0);          // never in the cube vendor
 }
 
+TEST(WorkflowFeatures, ZoneDwellStartsAtTheCapForAPalmAlreadyInside) {
+  FeatureDefinition d = default_feature_definition();
+  d.zone_dwell = true;
+  d.zone_dwell_cap_s = 0.25;
+  d.zone_dwell_start_at_cap = true;
+  // The right hand starts in the tower, leaves at frame 5 and comes back at frame 10.
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 20; ++t) {
+    left.emplace_back(cv::Vec3d(0.6, -0.05, 0.1));
+    const bool away = t >= 5 && t < 10;
+    right.emplace_back(away ? cv::Vec3d(1.2, -0.05, 0.1) : cv::Vec3d(0.8, 0.1, 0.1));
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  const int right_tower_dwell = 13 + 9 + 3 + 2;
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 0), 0.25);
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 4), 0.25);
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 7), 0.0);
+  EXPECT_DOUBLE_EQ(f(right_tower_dwell, 12), 3.0 / 60.0);  // a real arrival counts from 0
+}
+
+TEST(WorkflowFeatures, ZoneRiseIsHeightAboveTheLowestPointSinceEntering) {
+  FeatureDefinition d = default_feature_definition();
+  d.zone_rise = true;
+  d.zone_rise_smoothing_s = 0.0;
+  ASSERT_EQ(d.dimension(), 9 + 2 * 2 + 9 + 3 * 2);
+  // The right hand enters the tower at 0.20 m, goes down 1 cm a frame to 0.15 m (frame 5), then
+  // up 0.5 cm a frame to 0.18 m (frame 11) and stays; it leaves at frame 20 and comes back at
+  // 25 at 0.25 m.
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 30; ++t) {
+    left.emplace_back(cv::Vec3d(0.6, -0.05, 0.1));
+    double z = t <= 5 ? 0.20 - 0.01 * t : std::min(0.15 + 0.005 * (t - 5), 0.18);
+    cv::Vec3d p(0.8, 0.1, z);
+    if (t >= 20) p = t < 25 ? cv::Vec3d(1.2, -0.05, 0.1) : cv::Vec3d(0.8, 0.1, 0.25);
+    right.emplace_back(p);
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  // Right block from row 13: nine kinematic rows, three activations, then three rise rows.
+  const int right_tower_rise = 13 + 9 + 3 + 2;
+  EXPECT_NEAR(f(right_tower_rise, 0), 0.0, 1e-12);
+  EXPECT_NEAR(f(right_tower_rise, 5), 0.0, 1e-12);  // still going down: always the lowest
+  EXPECT_NEAR(f(right_tower_rise, 7), 0.01, 1e-12);
+  EXPECT_NEAR(f(right_tower_rise, 15), 0.03, 1e-12);
+  EXPECT_NEAR(f(right_tower_rise, 22), 0.0, 1e-12);  // outside
+  EXPECT_NEAR(f(right_tower_rise, 27), 0.0, 1e-12);  // back in: a new lowest point
+  EXPECT_NEAR(f(13 + 9 + 3 + 1, 15), 0.0, 1e-12);    // never in the bolt box
+}
+
+TEST(WorkflowFeatures, ZoneRiseSmoothsTheHeightFirst) {
+  FeatureDefinition d = default_feature_definition();
+  d.zone_rise = true;
+  d.zone_rise_smoothing_s = 1.0 / 60.0;  // weight exp(-1) on the previous smoothed height
+  // The right hand rests in the tower at 0.10 m and steps up to 0.12 m at frame 10.
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 13; ++t) {
+    left.emplace_back(cv::Vec3d(0.6, -0.05, 0.1));
+    right.emplace_back(cv::Vec3d(0.8, 0.1, t < 10 ? 0.10 : 0.12));
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  const int right_tower_rise = 13 + 9 + 3 + 2;
+  const double keep = std::exp(-1.0);
+  EXPECT_NEAR(f(right_tower_rise, 9), 0.0, 1e-12);
+  EXPECT_NEAR(f(right_tower_rise, 10), 0.02 * (1.0 - keep), 1e-12);
+  EXPECT_NEAR(f(right_tower_rise, 11), 0.02 * (1.0 - keep * keep), 1e-12);
+}
+
 TEST(WorkflowFeatureStream, EmitsEachFrameLookaheadFramesLater) {
   const FeatureDefinition d = default_feature_definition();
   ASSERT_EQ(d.lookahead_frames(), 2 + 3 * 3);

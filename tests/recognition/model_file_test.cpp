@@ -155,6 +155,43 @@ TEST(ModelFile, OwnHandModelRejectsAStateOfTheWholeVector) {
                formats::FormatError);
 }
 
+TEST(ModelFile, OlderModelsHaveNoRiseAndCountDwellFromZero) {
+  const RecognitionModel m = formats::read_model(write_text(
+      "legacy-rise.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  EXPECT_FALSE(m.features.zone_rise);
+  EXPECT_FALSE(m.features.zone_dwell_start_at_cap);
+}
+
+TEST(ModelFile, RiseAndDwellStartReadBack) {
+  RecognitionModel in = formats::read_model(write_text(
+      "rise.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  in.features.zone_dwell = true;
+  in.features.zone_dwell_start_at_cap = true;
+  in.features.zone_rise = true;
+  in.features.zone_rise_smoothing_s = 0.125;
+  // Two zones per hand: 9 + 2 · 3 = 15 per hand, 30 in all; the states see the whole vector.
+  ASSERT_EQ(in.features.dimension(), 30);
+  in.normalisation.mean = Eigen::VectorXd::Zero(30);
+  in.normalisation.scale = Eigen::VectorXd::Ones(30);
+  for (CompositeHmm* hand : {&in.left, &in.right}) {
+    for (ActionHmm& a : hand->actions) {
+      for (GaussianState& s : a.hmm.states) {
+        s.mean = Eigen::VectorXd::Zero(30);
+        s.variance = Eigen::VectorXd::Ones(30);
+      }
+    }
+  }
+  const auto path = std::filesystem::path(::testing::TempDir()) / "rise-round-trip.model.yaml";
+  formats::write_model(path, in);
+  const RecognitionModel out = formats::read_model(path);
+  EXPECT_TRUE(out.features.zone_rise);
+  EXPECT_TRUE(out.features.zone_dwell_start_at_cap);
+  EXPECT_DOUBLE_EQ(out.features.zone_rise_smoothing_s, 0.125);
+  EXPECT_EQ(out.features.dimension(), 30);
+  EXPECT_EQ(out.features.dimension_names()[29], "right_rise_in_tower");
+  EXPECT_EQ(out.right.dimension(), 30);
+}
+
 // The left hand's assemble with a variant entered only after idle (composite_hmm.hpp).
 std::string model_with_variant_text(const std::string& left_transitions) {
   const std::string dims = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
