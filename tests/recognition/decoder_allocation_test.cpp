@@ -98,6 +98,14 @@ TEST(DecoderAllocation, FixedPointOnlineDecoderWithZoneDwellAllocatesNothingPerF
   expect_no_allocation_after_warm_up(Arithmetic::fixed_point, {}, features);
 }
 
+TEST(DecoderAllocation, FixedPointOnlineDecoderWithZoneRiseAllocatesNothingPerFrame) {
+  FeatureDefinition features = default_feature_definition();
+  features.zone_dwell = true;
+  features.zone_dwell_start_at_cap = true;
+  features.zone_rise = true;
+  expect_no_allocation_after_warm_up(Arithmetic::fixed_point, {}, features);
+}
+
 TEST(DecoderAllocation, FloatOnlineDecoderAllocatesNothingPerFrame) {
   HmmTrainingOptions training;
   training.context_min_segments = 2;

@@ -60,10 +60,12 @@ class SimulatedDecoding : public ::testing::Test {
     floor_model_ = new RecognitionModel(train_recognition_model(test_models::tower_grammar(),
                                                                 default_feature_definition(),
                                                                 layout_zones(), train, with_floor));
-    // The train command's defaults: own hand's block plus the zone dwell features.
+    // The train command's defaults: own hand's block plus the zone dwell and rise features.
     FeatureDefinition with_dwell = default_feature_definition();
     with_dwell.zone_dwell = true;
     with_dwell.zone_dwell_cap_s = 10.0;
+    with_dwell.zone_dwell_start_at_cap = true;
+    with_dwell.zone_rise = true;
     dwell_model_ = new RecognitionModel(train_recognition_model(
         test_models::tower_grammar(), with_dwell, layout_zones(), train, {}));
     FeatureDefinition both_hands = default_feature_definition();
@@ -142,7 +144,7 @@ TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithDurationFloor
 }
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithZoneDwell) {
-  ASSERT_EQ(dwell_model_->right.dimension(), 9 + 3 + 3);
+  ASSERT_EQ(dwell_model_->right.dimension(), 9 + 3 + 3 + 3);  // activations, dwell, rise
   EXPECT_GE(online_agreement(dwell_model_), 0.999);
 }
 
