@@ -40,12 +40,13 @@ void add_training_options(CommandLine& cli) {
       .flag("no-zone-dwell",
             "leave out the per-zone seconds since the palm entered it (the paper's features)")
       .option("zone-dwell-cap", "S", "most seconds the zone-dwell features count", "10")
-      .flag("dwell-start-at-cap",
-            "a palm inside a zone at its first position has been there for the dwell cap")
-      .flag("zone-rise",
-            "add the per-zone height above the lowest point since the palm entered the zone")
+      .flag("dwell-from-zero",
+            "count the dwell of a palm inside a zone at its first position from 0 (earlier "
+            "builds), not from the cap")
+      .flag("no-zone-rise",
+            "leave out the per-zone height above the lowest point since the palm entered it")
       .option("zone-rise-smoothing", "S",
-              "time constant in seconds of the height smoothing before --zone-rise (0: none)",
+              "time constant in seconds of the height smoothing before the rise (0: none)",
               "0.05")
       .flag("other-hand", "each hand's HMMs also see the other hand's features (as the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
@@ -68,8 +69,8 @@ recognition::FeatureDefinition feature_definition_from(const CommandLine& cli, d
   features.smoothing_half_width = static_cast<int>(cli.get_int("smoothing", 0, 30));
   features.zone_dwell = !cli.get_flag("no-zone-dwell");
   features.zone_dwell_cap_s = cli.get_double("zone-dwell-cap", 0.1, 60.0);
-  features.zone_dwell_start_at_cap = cli.get_flag("dwell-start-at-cap");
-  features.zone_rise = cli.get_flag("zone-rise");
+  features.zone_dwell_start_at_cap = !cli.get_flag("dwell-from-zero");
+  features.zone_rise = !cli.get_flag("no-zone-rise");
   features.zone_rise_smoothing_s = cli.get_double("zone-rise-smoothing", 0.0, 10.0);
   features.other_hand = cli.get_flag("other-hand");
   return features;

@@ -84,12 +84,16 @@ TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
     return a.action == handgrid::Action::assemble && a.after == handgrid::Action::retract_cube;
   }));
   EXPECT_EQ(m.right.actions.front().hmm.size(), 6);
-  // The defaults: each hand sees its own block, with the zone dwell features capped at 10 s.
+  // The defaults: each hand sees its own block, with the zone dwell features capped at 10 s
+  // (a palm inside a zone at the start counted at the cap) and the zone rise features.
   EXPECT_FALSE(m.features.other_hand);
   EXPECT_TRUE(m.features.zone_dwell);
   EXPECT_DOUBLE_EQ(m.features.zone_dwell_cap_s, 10.0);
-  EXPECT_EQ(m.right.dimension(), 9 + 3 + 3);
-  EXPECT_EQ(m.left.dimension(), 9 + 2 + 2);
+  EXPECT_TRUE(m.features.zone_dwell_start_at_cap);
+  EXPECT_TRUE(m.features.zone_rise);
+  EXPECT_DOUBLE_EQ(m.features.zone_rise_smoothing_s, 0.05);
+  EXPECT_EQ(m.right.dimension(), 9 + 3 + 3 + 3);
+  EXPECT_EQ(m.left.dimension(), 9 + 2 + 2 + 2);
 }
 
 TEST_F(RecognitionCommands, DecodeWritesOneRowPerInputRow) {
