@@ -46,8 +46,7 @@ void add_training_options(CommandLine& cli) {
       .flag("no-zone-rise",
             "leave out the per-zone height above the lowest point since the palm entered it")
       .option("zone-rise-smoothing", "S",
-              "time constant in seconds of the height smoothing before the rise (0: none)",
-              "0.05")
+              "time constant in seconds of the height smoothing before the rise (0: none)", "0.05")
       .flag("other-hand", "each hand's HMMs also see the other hand's features (as the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string());
