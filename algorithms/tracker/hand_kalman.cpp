@@ -40,6 +40,14 @@ void HandKalman::predict(double dt_s) {
   p_ = f * p_ * f.transpose() + noise;
 }
 
+void HandKalman::stop_motion_along(const cv::Vec3d& direction) {
+  const double length = cv::norm(direction);
+  if (length <= 0.0) return;
+  const Vector3 d = to_eigen(direction) / length;
+  const double along = x_.tail<3>().dot(d);
+  if (along > 0.0) x_.tail<3>() -= along * d;
+}
+
 Matrix3 HandKalman::measurement_noise(const std::optional<RayUncertainty>& along_ray) const {
   const double across = config_.measurement_sigma_m * config_.measurement_sigma_m;
   Matrix3 r = across * Matrix3::Identity();

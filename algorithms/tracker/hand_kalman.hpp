@@ -43,6 +43,10 @@ class HandKalman {
   bool update(const cv::Vec3d& position_m,
               const std::optional<RayUncertainty>& along_ray = std::nullopt);
 
+  // Removes the velocity component along `direction` (any length) when it is positive; the
+  // position and the covariance stay as they are.
+  void stop_motion_along(const cv::Vec3d& direction);
+
   cv::Vec3d position_m() const { return {x_(0), x_(1), x_(2)}; }
   cv::Vec3d velocity_m_s() const { return {x_(3), x_(4), x_(5)}; }
   const State& state() const { return x_; }

@@ -49,6 +49,11 @@ void HandTrack::step(std::int64_t t_us, const std::optional<cv::Vec3d>& measurem
   }
 }
 
+void HandTrack::stop_approach(const cv::Vec3d& position_m) {
+  if (phase_ == Phase::idle) return;
+  filter_.stop_motion_along(position_m - filter_.position_m());
+}
+
 float HandTrack::confidence() const {
   if (phase_ == Phase::idle) return 0.f;
   const double coasting_s = seconds_between(last_measurement_t_us_, filter_t_us_);

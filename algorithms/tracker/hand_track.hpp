@@ -34,6 +34,10 @@ class HandTrack {
   void step(std::int64_t t_us, const std::optional<cv::Vec3d>& measurement_m, float quality,
             const std::optional<RayUncertainty>& along_ray = std::nullopt);
 
+  // Removes the track's velocity towards `position_m` (the other hand): two hands that meet stop
+  // at each other, so a constant-velocity prediction must not carry one into the other.
+  void stop_approach(const cv::Vec3d& position_m);
+
   Phase phase() const { return phase_; }
   bool confirmed() const { return phase_ == Phase::confirmed; }
   cv::Vec3d position_m() const { return filter_.position_m(); }

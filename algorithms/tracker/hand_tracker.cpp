@@ -132,6 +132,15 @@ void HandTracker::separate_collapsed_hands(const HandObservations& grid_estimate
   }
 }
 
+void HandTracker::keep_hands_apart() {
+  if (!left_.confirmed() || !right_.confirmed()) return;
+  const cv::Vec3d left_m = left_.position_m();
+  const cv::Vec3d right_m = right_.position_m();
+  if (cv::norm(left_m - right_m) >= config_.hands_meeting_m) return;
+  left_.stop_approach(right_m);
+  right_.stop_approach(left_m);
+}
+
 void HandTracker::suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                            const std::optional<cv::Vec3d>& other_prediction_m) {
   // A hand that left the volume must not come back as a second track on the hand still tracked:
@@ -207,14 +216,21 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
     return {estimate_of(0, left_, t_us), estimate_of(1, right_, t_us)};
   }
 
+  keep_hands_apart();
   const HandSeeds seeds{left_.predicted_position_m(t_us), right_.predicted_position_m(t_us)};
   observations_ = candidates_.split(likelihood_, config_.cell_prior, seeds);
   // A track's prediction is a better place to search than the grid estimate: where the hands'
   // views cross, two cameras also see skin at "ghost" points that no hand occupies.
   const HandObservations grid_estimates = observations_;
-  refine(observations_.left, seeds.left_m, std::nullopt, std::nullopt, config_.left_shoulder_m,
+  std::optional<cv::Vec3d> left_side_m, right_side_m;
+  if (left_.phase() != HandTrack::Phase::idle && right_.phase() != HandTrack::Phase::idle &&
+      cv::norm(left_.position_m() - right_.position_m()) < config_.exclusive_search_m) {
+    left_side_m = left_.position_m();
+    right_side_m = right_.position_m();
+  }
+  refine(observations_.left, seeds.left_m, left_side_m, right_side_m, config_.left_shoulder_m,
          seeds.right_m);
-  refine(observations_.right, seeds.right_m, std::nullopt, std::nullopt, config_.right_shoulder_m,
+  refine(observations_.right, seeds.right_m, right_side_m, left_side_m, config_.right_shoulder_m,
          seeds.left_m);
   separate_collapsed_hands(grid_estimates, seeds);
   suppress_duplicate_start(observations_.left, left_, seeds.right_m);

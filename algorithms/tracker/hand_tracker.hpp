@@ -60,6 +60,13 @@ struct TrackerConfig {
   std::optional<cv::Vec3d> right_shoulder_m = cv::Vec3d{1.04, -0.25, 0.35};
   // A track starts only from an observation at least this far from the other hand's track.
   double new_track_separation_m = 0.15;
+  // Two tracks nearer than this are hands meeting (at the tower): each track's velocity towards
+  // the other is removed before predicting, so neither prediction overshoots into the other hand.
+  double hands_meeting_m = 0.10;
+  // Two tracks nearer than this search only on their own side of the plane halfway between their
+  // last positions: near the other hand the cube also fits the other hand, the skin between them
+  // and ghosts, and a search around a prediction that drifted would take the other hand's place.
+  double exclusive_search_m = 0.15;
 };
 
 struct HandEstimate {
@@ -115,6 +122,9 @@ class HandTracker {
               const std::optional<cv::Vec3d>& own_m, const std::optional<cv::Vec3d>& other_m,
               const std::optional<cv::Vec3d>& shoulder_m,
               const std::optional<cv::Vec3d>& other_hand_m);
+  // Hands that meet stop at each other: removes each confirmed track's velocity towards the
+  // other when they are nearer than hands_meeting_m.
+  void keep_hands_apart();
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);
