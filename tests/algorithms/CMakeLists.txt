@@ -11,6 +11,7 @@ handgrid_add_test(handgrid_tracker_tests
     tracker_skin_photo_test.cpp
     tracker_skin_colours_test.cpp
     tracker_hand_identity_test.cpp
+    tracker_hands_meeting_test.cpp
     tracker_forearm_test.cpp
     tracker_refinement_plateau_test.cpp
     tracker_candidate_ties_test.cpp

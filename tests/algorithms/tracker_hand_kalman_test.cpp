@@ -37,6 +37,32 @@ TEST(TrackerHandKalman, GatedOutlierIsRejected) {
   EXPECT_TRUE(filter.update({0.81, 0.1, 0.1}));
 }
 
+TEST(TrackerHandKalman, StoppingMotionAlongADirectionRemovesOnlyTheApproach) {
+  HandKalman filter;
+  const cv::Vec3d start(0.6, 0.1, 0.05), velocity(0.6, 0.2, 0.0);
+  filter.initialise(start);
+  const double dt = 1.0 / 60.0;
+  for (int k = 1; k <= 120; ++k) {
+    filter.predict(dt);
+    ASSERT_TRUE(filter.update(start + k * dt * velocity));
+  }
+  const cv::Vec3d position = filter.position_m();
+  // Moving away from a point behind it: nothing to stop.
+  filter.stop_motion_along({-0.3, 0.0, 0.0});
+  EXPECT_LT(cv::norm(filter.velocity_m_s() - velocity), 0.01);
+  // Towards a point ahead in x: the 0.6 m/s along x goes, the 0.2 m/s along y stays.
+  filter.stop_motion_along({0.05, 0.0, 0.0});
+  EXPECT_NEAR(filter.velocity_m_s()[0], 0.0, 1e-12);
+  EXPECT_NEAR(filter.velocity_m_s()[1], 0.2, 0.01);
+  EXPECT_NEAR(filter.velocity_m_s()[2], 0.0, 0.01);
+  EXPECT_EQ(filter.position_m(), position);
+  // Diagonally, (1, 1, 0) / sqrt 2: of (0, 0.2, 0) the component 0.2 / sqrt 2 along it goes,
+  // leaving (-0.1, 0.1, 0).
+  filter.stop_motion_along({1.0, 1.0, 0.0});
+  EXPECT_NEAR(filter.velocity_m_s()[0], -0.1, 0.005);
+  EXPECT_NEAR(filter.velocity_m_s()[1], 0.1, 0.005);
+}
+
 TEST(TrackerHandTrack, StartsAfterConsistentDetections) {
   HandTrack track{GridSpec{}};
   const cv::Vec3d hand(0.7, 0.1, 0.1);

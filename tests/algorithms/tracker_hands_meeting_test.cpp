@@ -1,0 +1,112 @@
+// Two hands that meet or pass on synthetic cubes: identities are kept, a hand that stops beside
+// the other stops where it is, and hands that pass each other apart swap sides, not names.
+#include "algorithms/tracker/hand_tracker.hpp"
+#include "tests/algorithms/tracker_test_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace handgrid::tracker {
+namespace {
+
+constexpr std::int64_t kFrame_us = 16667;
+constexpr double kFrame_s = 1.0 / 60.0;
+
+// The synthetic cube's centre is its truth, so no skin-to-palm offset applies.
+TrackerConfig cube_config() {
+  TrackerConfig config;
+  config.palm_offset_m = {0.0, 0.0, 0.0};
+  config.palm_outward_offset_m = 0.0;
+  return config;
+}
+
+// The pairing of estimates with truths is crossed when the crossed one is shorter in summed
+// distance (the swap measure of docs/accuracy.md).
+bool crossed(const TrackedHands& hands, const cv::Vec3d& left_m, const cv::Vec3d& right_m) {
+  return cv::norm(hands.left.position_m - right_m) + cv::norm(hands.right.position_m - left_m) <
+         cv::norm(hands.left.position_m - left_m) + cv::norm(hands.right.position_m - right_m);
+}
+
+// A hand moving at `velocity_x_m_s` along x for `approach_frames`, then stopping dead, as hands
+// meeting at the tower do.
+cv::Vec3d meeting_position(const cv::Vec3d& start_m, double velocity_x_m_s, int frame,
+                           int approach_frames) {
+  const int moving = std::min(frame, approach_frames);
+  return start_m + cv::Vec3d(velocity_x_m_s * kFrame_s * moving, 0.0, 0.0);
+}
+
+TEST(TrackerHandsMeeting, HandsArrivingFastStopSixCentimetresApartAndKeepTheirNames) {
+  const RigCalibration rig = test::front_and_side_rig();
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
+  // 12 frames at 1.5 m/s, 0.025 m per frame: 0.30 m each, from 0.66 m apart to 0.06 m
+  // (centres), the right hand 3 cm higher, as a hand placing a cube on a tower the other holds;
+  // between them, on the desk, a skin-coloured block (the tower's wooden cubes).
+  const cv::Vec3d left_start_m{0.50, 0.17, 0.05}, right_start_m{1.16, 0.17, 0.08};
+  const cv::Vec3d tower_m{0.82, 0.17, 0.025};
+  const int approach_frames = 12;
+  for (int k = 0; k < 80; ++k) {
+    const cv::Vec3d left_m = meeting_position(left_start_m, 1.5, k, approach_frames);
+    const cv::Vec3d right_m = meeting_position(right_start_m, -1.5, k, approach_frames);
+    const TrackedHands hands =
+        tracker.update(test::render_rig_cubes(rig, {left_m, right_m, tower_m}), k * kFrame_us);
+    if (k < 5) continue;
+    ASSERT_TRUE(hands.left.valid) << "frame " << k;
+    ASSERT_TRUE(hands.right.valid) << "frame " << k;
+    EXPECT_FALSE(crossed(hands, left_m, right_m)) << "frame " << k;
+    // Half a second after they stopped, both are where they stopped.
+    if (k < approach_frames + 30) continue;
+    EXPECT_LT(cv::norm(hands.left.position_m - left_m), 0.02)
+        << "frame " << k << " left at " << hands.left.position_m;
+    EXPECT_LT(cv::norm(hands.right.position_m - right_m), 0.02)
+        << "frame " << k << " right at " << hands.right.position_m;
+  }
+}
+
+TEST(TrackerHandsMeeting, AStillHandStaysStillWhileTheOtherArrivesBesideIt) {
+  const RigCalibration rig = test::front_and_side_rig();
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
+  // The left hand holds still at the tower; the right one arrives at 1.5 m/s and stops 6 cm
+  // from it.
+  const cv::Vec3d left_m{0.79, 0.17, 0.05}, right_start_m{1.20, 0.17, 0.05};
+  const int approach_frames = 14;  // 0.35 m: stops at x = 0.85
+  for (int k = 0; k < 80; ++k) {
+    const cv::Vec3d right_m = meeting_position(right_start_m, -1.5, k, approach_frames);
+    const TrackedHands hands =
+        tracker.update(test::render_rig_cubes(rig, {left_m, right_m}), k * kFrame_us);
+    if (k < 5) continue;
+    ASSERT_TRUE(hands.left.valid) << "frame " << k;
+    ASSERT_TRUE(hands.right.valid) << "frame " << k;
+    EXPECT_FALSE(crossed(hands, left_m, right_m)) << "frame " << k;
+    EXPECT_LT(cv::norm(hands.left.position_m - left_m), 0.015)
+        << "frame " << k << " still left hand at " << hands.left.position_m;
+    if (k < approach_frames + 30) continue;
+    EXPECT_LT(cv::norm(hands.right.position_m - right_m), 0.02)
+        << "frame " << k << " right at " << hands.right.position_m;
+  }
+}
+
+TEST(TrackerHandsMeeting, HandsPassingAtDifferentHeightsSwapSidesNotNames) {
+  const RigCalibration rig = test::front_and_side_rig();
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
+  // The left hand passes under the right one, 0.18 m lower, at 0.45 m/s each: the hands trade
+  // places in x in one second and never come within 0.15 m of each other.
+  const cv::Vec3d left_start_m{0.62, 0.15, 0.05}, right_start_m{1.08, 0.15, 0.23};
+  for (int k = 0; k < 90; ++k) {
+    const double moved_m = 0.45 * kFrame_s * std::min(k, 60);
+    const cv::Vec3d left_m = left_start_m + cv::Vec3d(moved_m, 0.0, 0.0);
+    const cv::Vec3d right_m = right_start_m - cv::Vec3d(moved_m, 0.0, 0.0);
+    const TrackedHands hands =
+        tracker.update(test::render_rig_cubes(rig, {left_m, right_m}), k * kFrame_us);
+    if (k < 5) continue;
+    ASSERT_TRUE(hands.left.valid) << "frame " << k;
+    ASSERT_TRUE(hands.right.valid) << "frame " << k;
+    EXPECT_LT(cv::norm(hands.left.position_m - left_m), 0.03)
+        << "frame " << k << " left at " << hands.left.position_m;
+    EXPECT_LT(cv::norm(hands.right.position_m - right_m), 0.03)
+        << "frame " << k << " right at " << hands.right.position_m;
+  }
+}
+
+}  // namespace
+}  // namespace handgrid::tracker
