@@ -2,7 +2,6 @@
 #include "algorithms/tracker/one_camera_search.hpp"
 
 #include "algorithms/tracker/occupancy_likelihood.hpp"
-#include "algorithms/tracker/screen_rectangles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +11,12 @@ namespace handgrid::tracker {
 
 OneCameraSearch::OneCameraSearch(const RigCalibration& rig, double hand_cube_m, int scale_level,
                                  const OneCameraConfig& config)
-    : cameras_(rig.cameras),
-      full_size_px_(rig.image_width, rig.image_height),
-      hand_cube_m_(hand_cube_m),
-      scale_level_(scale_level),
-      config_(config) {
+    : cameras_(rig.cameras), config_(config) {
+  const cv::Size full_size_px(rig.image_width, rig.image_height);
+  projections_.reserve(rig.cameras.size());
+  for (const CameraCalibration& camera : rig.cameras) {
+    projections_.emplace_back(camera, hand_cube_m, full_size_px, scale_level);
+  }
   if (config.search_step_m <= 0) throw std::invalid_argument("one camera: search step must be > 0");
   const int half = static_cast<int>(std::lround(config.search_radius_m / config.search_step_m));
   for (int i = -half; i <= half; ++i) {
@@ -43,7 +43,7 @@ OneCameraFix OneCameraSearch::search(std::size_t camera, const cv::Vec3d& start_
   float best = 0.f;
   for (std::size_t k = 0; k < offsets_m_.size(); ++k) {
     const cv::Vec3d p = centre_camera + cv::Vec3d(offsets_m_[k][0], offsets_m_[k][1], 0);
-    const auto r = project_hand_cube(cam, to_world(p), hand_cube_m_, full_size_px_, scale_level_);
+    const auto r = projections_[camera](to_world(p));
     likelihood_[k] =
         r ? static_cast<float>(skin_pixel_count(mask_integral, *r)) / static_cast<float>(r->area_px)
           : 0.f;

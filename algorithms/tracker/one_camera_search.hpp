@@ -5,6 +5,7 @@
 #pragma once
 
 #include "algorithms/geometry/camera_model.hpp"
+#include "algorithms/tracker/screen_rectangles.hpp"
 
 #include <opencv2/core.hpp>
 
@@ -50,9 +51,7 @@ class OneCameraSearch {
 
  private:
   std::vector<CameraCalibration> cameras_;
-  cv::Size full_size_px_;
-  double hand_cube_m_;
-  int scale_level_;
+  std::vector<HandCubeProjection> projections_;  // per camera, as cameras_
   OneCameraConfig config_;
   std::vector<cv::Vec2d> offsets_m_;  // lattice points on the plane, camera x and y
   std::vector<float> likelihood_;     // per lattice point, reused across calls
