@@ -213,13 +213,19 @@ void FieldRecorder::write_loop() {
       if (count_ == 0) break;
       slot = &slots_[head_];
     }
-    const bool go_on = write_pair(*slot);
+    const bool written = write_pair(*slot);
     {
+      // A pair counts as written only together with freeing its slot: whoever sees
+      // pairs_written grow may rely on that much room in the queue.
       std::lock_guard lock(mutex_);
       head_ = (head_ + 1) % slots_.size();
       --count_;
+      if (written) {
+        status_.bytes_written += last_pair_bytes_;
+        ++status_.pairs_written;
+      }
     }
-    if (!go_on) break;
+    if (!written) break;
   }
 }
 
@@ -280,9 +286,6 @@ bool FieldRecorder::write_pair(Slot& slot) {
     if (size != static_cast<std::uintmax_t>(-1)) pair_bytes += size;
   }
   last_pair_bytes_ = pair_bytes;
-  std::lock_guard lock(mutex_);
-  status_.bytes_written += pair_bytes;
-  ++status_.pairs_written;
   return true;
 }
 
