@@ -4,6 +4,7 @@
 // say so, and everything is back to running once the camera's frames pair again.
 #include "daemon/daemon_setup.hpp"
 #include "daemon/outputs/outputs_runner.hpp"
+#include "tests/test_time_scale.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ TEST(OneCameraLost, TracksOnTheOtherCameraDegradedThenRunningAgain) {
   std::uint64_t one_camera_positions = 0, flagged_in_outputs = 0;
   std::string degraded_reason, fault_reason, lost_camera_state;
   std::uint64_t sets_at_degraded = 0, sets_at_end_of_degraded = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  const auto deadline = std::chrono::steady_clock::now() + test::scaled(std::chrono::seconds(90));
   while (phase != Phase::running_again && std::chrono::steady_clock::now() < deadline) {
     const PipelineSnapshot snapshot = pipeline.snapshot();
     outputs.offer(snapshot);
@@ -73,10 +74,12 @@ TEST(OneCameraLost, TracksOnTheOtherCameraDegradedThenRunningAgain) {
   EXPECT_EQ(degraded_reason, "camera cam1 (replay:cam1) lost: tracking on cam0 only");
   EXPECT_EQ(lost_camera_state, "lost");
   EXPECT_EQ(phase, Phase::running_again) << "never back to running after the hold";
-  // The loop went on through the hold (3 s at 60 fps from cam0 alone), and the outputs saw the
+  // The loop went on through the hold (3 s at 60 fps from cam0 alone; under the emulator the
+  // loop is slower than the replay, which skips what it cannot take), and the outputs saw the
   // hands flagged.
-  EXPECT_GT(sets_at_end_of_degraded - sets_at_degraded, 100u);
-  EXPECT_GT(last.single_camera_sets, 100u);
+  const std::uint64_t sets_in_hold = test::time_scale() == 1 ? 100 : 10;
+  EXPECT_GT(sets_at_end_of_degraded - sets_at_degraded, sets_in_hold);
+  EXPECT_GT(last.single_camera_sets, sets_in_hold);
   EXPECT_GT(one_camera_positions, 10u);
   EXPECT_GT(flagged_in_outputs, 10u);
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <thread>
 
 namespace handgrid::drivers {
 namespace {
@@ -96,6 +97,31 @@ TEST(ReplayCamera, RecordedSpeedNeverDeliversAFrameBeforeItsCaptureTime) {
               std::chrono::microseconds(frame.t_us));
   }
   EXPECT_EQ(frame.t_us, 40000);
+}
+
+// A reader slower than the recorded rate gets the frame due now, not the oldest it missed, as
+// from a live camera that overwrote its buffers: both cameras of a replay stay on their shared
+// clock however slowly they are read, so their frames still pair.
+TEST(ReplayCamera, RecordedSpeedSkipsFramesOverdueForASlowReader) {
+  auto recording = std::make_shared<const formats::RecordingReader>(
+      formats::RecordingReader::open(make_recording("overdue", 10)));
+  auto clock = std::make_shared<const ReplayClock>();
+  ReplayCamera camera(recording, 0, {false, true}, clock);
+  camera.start();
+  // Frames every 20 ms: at 130 ms frames 0-6 are due and only frame 6 is not yet overdue.
+  std::this_thread::sleep_until(clock->start() + std::chrono::milliseconds(130));
+  CameraFrame frame;
+  ASSERT_EQ(camera.next(frame, std::chrono::milliseconds(10)), CaptureStatus::frame);
+  const auto read_at = std::chrono::steady_clock::now() - clock->start();
+  // How far the test itself was late bounds which frame may be the one due.
+  const auto late_frames =
+      (read_at - std::chrono::milliseconds(130)) / std::chrono::milliseconds(20);
+  EXPECT_GE(frame.t_us, 120'000);
+  EXPECT_LE(frame.t_us, 120'000 + 20'000 * late_frames);
+  EXPECT_EQ(frame.sequence, frame.t_us / 20'000) << "the skipped frames are a sequence gap";
+  EXPECT_EQ(frame.image.at<cv::Vec3b>(0, 0)[0], frame.t_us / 20'000);
+  EXPECT_EQ(camera.health().dropped, static_cast<std::uint64_t>(frame.sequence));
+  EXPECT_EQ(camera.health().frames, 1u);
 }
 
 TEST(ReplayCamera, StoppedCameraReportsLost) {

@@ -91,27 +91,50 @@ CameraHealth ReplayCamera::health() const {
   // health state machine never reads a replay being set up or taken down as a lost camera.
   health.state = running_ ? CameraState::streaming : CameraState::unknown;
   health.frames = delivered_;
+  health.dropped = skipped_;
   health.detail = std::string("replaying ") + recording_->info().cameras[camera_index_] +
                   (options_.recorded_speed ? " at the recorded rate" : " as fast as it is taken") +
                   (options_.loop ? ", looping" : "");
   return health;
 }
 
+bool ReplayCamera::wrap_at_end() {
+  const auto& frames = recording_->frames();
+  if (position_ < frames.size()) return true;
+  if (!options_.loop) return false;
+  // One nominal frame period between the last frame and the first of the next pass keeps the
+  // looped timeline strictly monotonic.
+  const std::int64_t period_us = 1'000'000 / std::max(1, recording_->info().fps);
+  loop_offset_us_ += frames.back().t_us - frames.front().t_us + period_us;
+  position_ = 0;
+  return true;
+}
+
+std::int64_t ReplayCamera::stream_time_us(std::size_t position) const {
+  const auto& frames = recording_->frames();
+  return frames[position].t_us - frames.front().t_us + loop_offset_us_;
+}
+
+void ReplayCamera::skip_overdue_frames() {
+  // A live camera read too slowly overwrites its oldest buffers: a frame whose successor is due
+  // already is skipped, as a sequence gap. So a reader slower than the recorded rate (a loaded
+  // or emulated board) stays on the clock both cameras share, and their frames keep pairing.
+  const std::int64_t now_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                                  std::chrono::steady_clock::now() - clock_->start())
+                                  .count();
+  while (position_ + 1 < recording_->frames().size() && stream_time_us(position_ + 1) <= now_us) {
+    ++position_;
+    ++sequence_;
+    ++skipped_;
+  }
+}
+
 CaptureStatus ReplayCamera::next(CameraFrame& out, std::chrono::milliseconds timeout) {
   if (!running_) return CaptureStatus::lost;
-  const auto& frames = recording_->frames();
-  if (position_ >= frames.size()) {
-    if (!options_.loop) return CaptureStatus::finished;
-    // One nominal frame period between the last frame and the first of the next pass keeps the
-    // looped timeline strictly monotonic.
-    const std::int64_t period_us = 1'000'000 / std::max(1, recording_->info().fps);
-    loop_offset_us_ += frames.back().t_us - frames.front().t_us + period_us;
-    position_ = 0;
-  }
-  const formats::FrameStamp& stamp = frames[position_];
-  const std::int64_t t_us = stamp.t_us - frames.front().t_us + loop_offset_us_;
+  if (!wrap_at_end()) return CaptureStatus::finished;
   if (options_.recorded_speed) {
-    const auto due = clock_->start() + std::chrono::microseconds(t_us);
+    skip_overdue_frames();
+    const auto due = clock_->start() + std::chrono::microseconds(stream_time_us(position_));
     const auto now = std::chrono::steady_clock::now();
     if (due - now > timeout) {
       std::this_thread::sleep_for(timeout);
@@ -119,6 +142,8 @@ CaptureStatus ReplayCamera::next(CameraFrame& out, std::chrono::milliseconds tim
     }
     std::this_thread::sleep_until(due);
   }
+  const formats::FrameStamp& stamp = recording_->frames()[position_];
+  const std::int64_t t_us = stream_time_us(position_);
   if (options_.native) {
     read_native(files_[position_], out);
   } else {

@@ -43,7 +43,8 @@ class ReplayCamera : public Camera {
   CaptureStatus next(CameraFrame& out, std::chrono::milliseconds timeout) override;
   bool is_live() const override { return options_.recorded_speed; }
   void request_scale(int scale_denom) override;
-  // Streaming between start() and stop(), with the frames delivered so far.
+  // Streaming between start() and stop(), with the frames delivered so far and, at the recorded
+  // rate, those skipped because the reader was too slow for them.
   CameraHealth health() const override;
 
  private:
@@ -52,6 +53,11 @@ class ReplayCamera : public Camera {
     bool jpeg = false;
   };
   void read_native(const ImageFile& file, CameraFrame& out);
+  // False when a recording played once has no frame left; a looping one starts its next pass.
+  bool wrap_at_end();
+  // Microseconds from the replay's start at which the frame at `position` is captured.
+  std::int64_t stream_time_us(std::size_t position) const;
+  void skip_overdue_frames();
 
   std::shared_ptr<const formats::RecordingReader> recording_;
   std::size_t camera_index_;
@@ -62,6 +68,7 @@ class ReplayCamera : public Camera {
   std::int64_t sequence_ = 0;
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> delivered_{0};
+  std::atomic<std::uint64_t> skipped_{0};  // overdue at the recorded rate: never delivered
   // Native delivery: every frame's image file, a byte buffer as large as the largest, and the
   // JPEG decoder with the scale it was asked for.
   std::vector<ImageFile> files_;
