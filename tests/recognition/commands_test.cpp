@@ -23,16 +23,29 @@ const fs::path kBin = HANDGRID_BIN_DIR;
 
 std::string tool() { return (kBin / "handgrid").string(); }
 
-// Each test case runs in its own process, perhaps beside another: a folder per process.
+// Each test case runs in its own process, perhaps beside another: a folder per process, removed
+// when the process ends so that runs do not pile datasets up in the temporary directory.
+class ScratchDir {
+ public:
+  ScratchDir()
+      : path_(fs::path(::testing::TempDir()) /
+              ("recognition_commands_" + std::to_string(getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
 fs::path scratch() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::path(::testing::TempDir()) / ("recognition_commands_" + std::to_string(getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const ScratchDir dir;
+  return dir.path();
 }
 
 class RecognitionCommands : public ::testing::Test {
