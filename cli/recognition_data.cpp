@@ -2,6 +2,10 @@
 
 #include "base/install_paths.hpp"
 
+#include <algorithm>
+#include <optional>
+#include <string>
+
 namespace handgrid::cli {
 
 std::vector<recognition::ZoneBox> zone_boxes(const std::vector<formats::Zone>& zones) {
@@ -25,6 +29,29 @@ std::filesystem::path default_grammar_file() { return share_dir() / "tower-task.
 
 std::filesystem::path default_model_file() { return share_dir() / "tower-task.model.yaml"; }
 
+namespace {
+
+// "none", or action names separated by commas, e.g. "idle,assemble".
+std::vector<Action> early_exit_actions_from(const std::string& list) {
+  std::vector<Action> actions;
+  if (list == "none") return actions;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string name = list.substr(begin, end - begin);
+    const std::optional<Action> action = parse_action(name);
+    if (!action) {
+      throw UsageError("--early-exit: '" + name +
+                       "' is not an action (idle, reach_cube, ..., assemble), or give none");
+    }
+    actions.push_back(*action);
+    begin = end + 1;
+  }
+  return actions;
+}
+
+}  // namespace
+
 void add_training_options(CommandLine& cli) {
   cli.option("states", "N", "states per action HMM", "6")
       .option("variance-floor", "V", "variance floor in normalised feature units", "0.2")
@@ -37,6 +64,10 @@ void add_training_options(CommandLine& cli) {
               "segment (0: off)",
               "0")
       .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
+      .option("early-exit", "ACTIONS",
+              "comma-separated actions whose HMM states may each leave the action directly "
+              "(none: off)",
+              "none")
       .flag("no-zone-dwell",
             "leave out the per-zone seconds since the palm entered it (the paper's features)")
       .option("zone-dwell-cap", "S", "most seconds the zone-dwell features count", "10")
@@ -59,6 +90,7 @@ recognition::HmmTrainingOptions training_options_from(const CommandLine& cli) {
   options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
   options.duration_floor = cli.get_double("duration-floor", 0.0, 1.0);
   options.max_states = static_cast<int>(cli.get_int("max-states", 2, 200));
+  options.early_exit_actions = early_exit_actions_from(cli.get("early-exit"));
   return options;
 }
 

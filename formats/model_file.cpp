@@ -22,7 +22,8 @@ constexpr std::string_view kModelExpected =
 constexpr std::string_view kHandExpected = "{initial: ..., transitions: ..., actions: [...]}";
 constexpr std::string_view kFeaturesExpected =
     "{fps, smoothing_half_width, max_bridged_gap, left_zones, right_zones}";
-constexpr std::string_view kStateExpected = "{stay, next, skip, mean: [...], variance: [...]}";
+constexpr std::string_view kStateExpected =
+    "{stay, next, skip, [leave,] mean: [...], variance: [...]}";
 
 void emit_vector(YAML::Emitter& out, const Eigen::VectorXd& v) {
   out << YAML::Flow << YAML::BeginSeq;
@@ -93,6 +94,8 @@ void emit_hand(YAML::Emitter& out, const CompositeHmm& hmm) {
       out << YAML::Key << "stay" << YAML::Value << s.stay;
       out << YAML::Key << "next" << YAML::Value << s.next;
       out << YAML::Key << "skip" << YAML::Value << s.skip;
+      // Only early-exit states have it, so files of models without them stay as they were.
+      if (s.leave > 0) out << YAML::Key << "leave" << YAML::Value << s.leave;
       out << YAML::Key << "mean" << YAML::Value;
       emit_vector(out, s.mean);
       out << YAML::Key << "variance" << YAML::Value;
@@ -228,11 +231,14 @@ CompositeHmm parse_hand(const YamlMap& hand, const recognition::HandGrammar& gra
       s.stay = number(sm, "stay", "a probability");
       s.next = number(sm, "next", "a probability");
       s.skip = number(sm, "skip", "a probability");
-      for (const auto& [p, key] : {std::pair{s.stay, "stay"}, {s.next, "next"}, {s.skip, "skip"}}) {
+      // Files written before early exits existed have no leave: 0, as they meant.
+      if (sm.has("leave")) s.leave = number(sm, "leave", "a probability");
+      for (const auto& [p, key] :
+           {std::pair{s.stay, "stay"}, {s.next, "next"}, {s.skip, "skip"}, {s.leave, "leave"}}) {
         check_probability(sm, sn, p, key);
       }
-      if (std::abs(s.stay + s.next + s.skip - 1.0) > 1e-6) {
-        sm.fail(sn, "stay + next + skip is not 1");
+      if (std::abs(s.stay + s.next + s.skip + s.leave - 1.0) > 1e-6) {
+        sm.fail(sn, "stay + next + skip + leave is not 1");
       }
       s.mean = vector_of(sm, "mean", d);
       s.variance = vector_of(sm, "variance", d);

@@ -18,13 +18,13 @@ struct Accumulators {
   std::vector<double> occupancy;
   std::vector<Eigen::VectorXd> sum_x;
   std::vector<Eigen::VectorXd> sum_x2;
-  std::vector<std::array<double, 3>> moves;
+  std::vector<std::array<double, 4>> moves;  // stay, next, skip, leave
 
   Accumulators(int n, int d)
       : occupancy(n, 0.0),
         sum_x(n, Eigen::VectorXd::Zero(d)),
         sum_x2(n, Eigen::VectorXd::Zero(d)),
-        moves(n, {0.0, 0.0, 0.0}) {}
+        moves(n, {0.0, 0.0, 0.0, 0.0}) {}
 };
 
 std::array<double, 3> log_moves(const GaussianState& s) {
@@ -96,6 +96,9 @@ double accumulate_in_log_space(const LeftRightHmm& hmm, const Eigen::MatrixXd& x
         } else if (i + d == n) {
           acc.moves[i][d] += std::exp(alpha(i, t) + log_a[i][d] - ll);
         }
+      }
+      if (t + 1 == frames && hmm.states[i].leave > 0) {
+        acc.moves[i][3] += std::exp(alpha(i, t) + std::log(hmm.states[i].leave) - ll);
       }
     }
   }
@@ -174,6 +177,7 @@ double accumulate_scaled(const LeftRightHmm& hmm, const Eigen::MatrixXd& x,
           acc.moves[i][d] += alpha(i, t) * a[i][d] / end;
         }
       }
+      if (t + 1 == frames) acc.moves[i][3] += alpha(i, t) * hmm.states[i].leave / end;
     }
   }
   return ll;
@@ -237,20 +241,26 @@ LeftRightHmm segmental_initialisation(const std::vector<Eigen::MatrixXd>& segmen
     // Mean dwell of occupancy/entries frames gives the stay probability.
     const double dwell = std::max(1.0, acc.occupancy[i] / std::max(1.0, entries[i]));
     st.stay = 1.0 - 1.0 / dwell;
-    const double leave = 1.0 - st.stay;
+    const double out = 1.0 - st.stay;
     if (i == n - 1) {
-      st.next = leave;
+      st.next = out;
       st.skip = 0.0;
+    } else if (options.early_exit && i < n - 2) {
+      // The last two states leave through next and skip already.
+      st.next = 0.8 * out;
+      st.skip = 0.1 * out;
+      st.leave = 0.1 * out;
     } else {
-      st.next = 0.9 * leave;
-      st.skip = 0.1 * leave;
+      st.next = 0.9 * out;
+      st.skip = 0.1 * out;
     }
     // Keep every move possible at the start so that Baum-Welch can still find it useful.
     if (st.stay < 0.05) {
       st.stay = 0.05;
-      const double scale = 0.95 / (st.next + st.skip);
+      const double scale = 0.95 / (st.next + st.skip + st.leave);
       st.next *= scale;
       st.skip *= scale;
+      st.leave *= scale;
     }
   }
   return hmm;
@@ -273,11 +283,12 @@ double baum_welch_step(LeftRightHmm& hmm, const std::vector<Eigen::MatrixXd>& se
       floor_variance(st.variance, variance_floor);
     }
     const auto& m = acc.moves[i];
-    const double out = m[0] + m[1] + m[2];
+    const double out = m[0] + m[1] + m[2] + m[3];
     if (out > 1e-9) {
       st.stay = m[0] / out;
       st.next = m[1] / out;
       st.skip = m[2] / out;
+      st.leave = m[3] / out;
     }
   }
   return total;
@@ -297,7 +308,7 @@ int states_for_duration_floor(std::vector<Eigen::Index> segment_lengths,
 
 LeftRightHmm train_left_right_hmm(const std::vector<Eigen::MatrixXd>& segments,
                                   const HmmTrainingOptions& options, HmmTrainingReport* report) {
-  const int minimum = (options.states + 1) / 2;
+  const int minimum = options.early_exit ? 1 : (options.states + 1) / 2;
   std::vector<Eigen::MatrixXd> usable;
   HmmTrainingReport r;
   double frames = 0;

@@ -3,6 +3,7 @@
 // variance floor, until the log likelihood per frame stops improving.
 #pragma once
 
+#include "algorithms/core/action.hpp"
 #include "algorithms/recognition/left_right_hmm.hpp"
 
 #include <Eigen/Core>
@@ -30,6 +31,11 @@ struct HmmTrainingOptions {
   // chain cannot.
   double duration_floor = 0.0;
   int max_states = 60;
+  // Beyond the paper: this HMM's states may leave the model directly (GaussianState::leave),
+  // each with a probability Baum-Welch learns, so that a short occurrence need not pass the
+  // whole chain. Composite training sets it for the actions in early_exit_actions.
+  bool early_exit = false;
+  std::vector<Action> early_exit_actions;
 };
 
 // States for an action HMM whose segments have these lengths (frames), by the duration floor.

@@ -19,9 +19,17 @@ double log_sum_exp(double a, double b) {
 
 double LeftRightHmm::log_exit(int i) const {
   const int n = size();
-  if (i == n - 1) return safe_log(states[i].next);
-  if (i == n - 2) return safe_log(states[i].skip);
-  return kMinusInf;
+  const GaussianState& s = states[i];
+  if (i == n - 1) return safe_log(s.next + s.leave);
+  if (i == n - 2) return safe_log(s.skip + s.leave);
+  return safe_log(s.leave);
+}
+
+int LeftRightHmm::minimum_length() const {
+  for (int i = 0; i < size(); ++i) {
+    if (log_exit(i) > kMinusInf) return (i + 1) / 2 + 1;
+  }
+  return (size() + 1) / 2;
 }
 
 double LeftRightHmm::log_emission(int i, const Eigen::VectorXd& x) const {

@@ -1,6 +1,7 @@
 // A continuous left-to-right HMM for one action (paper IV): states in a chain, each with a
 // diagonal Gaussian emission and three moves — stay, next, skip one. Moving past the last state
-// leaves the model, which is how the composite HMM passes on to the next action.
+// leaves the model, which is how the composite HMM passes on to the next action; optionally a
+// state may also leave the model directly (an early exit).
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +18,12 @@ struct GaussianState {
   double stay = 0.0;
   double next = 0.0;
   double skip = 0.0;
+  // Beyond the paper: probability of leaving the model straight from this state, besides the
+  // chain's own exits (next from the last state, skip from the second last), so that a short
+  // occurrence need not pass every other state (a hover of a few frames between two assembles
+  // against an idle model that also holds the way back to rest). 0 unless trained with early
+  // exits; stay + next + skip + leave = 1.
+  double leave = 0.0;
 };
 
 struct LeftRightHmm {
@@ -31,8 +38,9 @@ struct LeftRightHmm {
   // Log likelihood that the model, entered at state 0, emits exactly the columns of
   // observations and then leaves (forward algorithm in log space).
   double log_likelihood(const Eigen::MatrixXd& observations) const;
-  // Shortest segment the model can emit: every other state, thanks to the skips.
-  int minimum_length() const { return (size() + 1) / 2; }
+  // Shortest segment the model can emit: every other state up to the first state it may leave
+  // from, thanks to the skips.
+  int minimum_length() const;
 };
 
 double log_sum_exp(double a, double b);

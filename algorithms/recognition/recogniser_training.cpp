@@ -105,6 +105,9 @@ CompositeHmm train_composite_hmm(const HandGrammar& grammar,
     for (const Eigen::MatrixXd& d : data) lengths.push_back(d.cols());
     HmmTrainingOptions unit_options = options;
     unit_options.states = states_for_duration_floor(std::move(lengths), options);
+    unit_options.early_exit =
+        std::find(options.early_exit_actions.begin(), options.early_exit_actions.end(),
+                  grammar.actions[a]) != options.early_exit_actions.end();
     ActionHmm model_of_unit{grammar.actions[a], train_left_right_hmm(data, unit_options), {}};
     if (units[u].after >= 0) model_of_unit.after = grammar.actions[units[u].after];
     model.actions.push_back(std::move(model_of_unit));

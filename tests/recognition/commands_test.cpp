@@ -126,6 +126,35 @@ TEST_F(RecognitionCommands, EvaluateWritesReportAndPlot) {
   EXPECT_TRUE(fs::exists(fs::path(report).replace_extension(".png")));
 }
 
+TEST_F(RecognitionCommands, TrainWithEarlyExitGivesOnlyThoseActionsLeaves) {
+  const fs::path f = scratch() / "early-exit.model.yaml";
+  const ProgramRun r =
+      run_program(tool() + " train " + dataset().string() + " --out " + f.string() + " --grammar " +
+                  HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml" + " --early-exit idle");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = handgrid::formats::read_model(f);
+  for (const auto* hand : {&m.left, &m.right}) {
+    for (const auto& a : hand->actions) {
+      double leave = 0.0;
+      for (const auto& s : a.hmm.states) leave += s.leave;
+      // Idle's segments end where the hand goes on, so some state learns to leave early.
+      if (a.action == handgrid::Action::idle) {
+        EXPECT_GT(leave, 0.0);
+      } else {
+        EXPECT_EQ(leave, 0.0) << handgrid::action_name(a.action);
+      }
+    }
+  }
+}
+
+TEST_F(RecognitionCommands, TrainRefusesAnUnknownEarlyExitAction) {
+  const ProgramRun r =
+      run_program(tool() + " train " + dataset().string() + " --out " +
+                  (scratch() / "unused.model.yaml").string() + " --early-exit idle,hovering");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("'hovering' is not an action"), std::string::npos) << r.output;
+}
+
 TEST_F(RecognitionCommands, DecodeRefusesAMissingZone) {
   const fs::path zones = scratch() / "zones.yaml";
   std::ofstream(zones) << "zones:\n  - {name: tower, min: [0, 0, 0], max: [1, 1, 1]}\n";

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -57,6 +58,31 @@ TEST(LeftRightHmm, SkipLeavesFromTheSecondLastState) {
   const double expected = std::log(phi(0.0) * 0.2 * phi(0.0) * 0.4);
   EXPECT_NEAR(h.log_likelihood(row({0.0, 2.0})), expected, 1e-12);
   EXPECT_EQ(h.minimum_length(), 2);
+}
+
+// Four states, means 0, 10, 20, 30, unit variance; states 0 and 1 may leave early with 0.2.
+LeftRightHmm early_exit_hmm() {
+  LeftRightHmm h;
+  h.states = {state_1d(0.0, 1.0, 0.4, 0.2, 0.2), state_1d(10.0, 1.0, 0.4, 0.2, 0.2),
+              state_1d(20.0, 1.0, 0.5, 0.3, 0.2), state_1d(30.0, 1.0, 0.5, 0.5, 0.0)};
+  h.states[0].leave = 0.2;
+  h.states[1].leave = 0.2;
+  return h;
+}
+
+TEST(LeftRightHmm, EarlyExitLeavesFromTheFirstState) {
+  const LeftRightHmm h = early_exit_hmm();
+  // One frame in state 0, then straight out: phi(0) * 0.2.
+  EXPECT_NEAR(h.log_likelihood(row({0.0})), std::log(phi(0.0) * 0.2), 1e-12);
+  EXPECT_EQ(h.minimum_length(), 1);
+  EXPECT_NEAR(h.log_exit(1), std::log(0.2), 1e-12);
+  // The second last state leaves by its skip (0.2) and its early exit (none here).
+  EXPECT_NEAR(h.log_exit(2), std::log(0.2), 1e-12);
+  LeftRightHmm chain = h;
+  chain.states[0].leave = 0.0;
+  chain.states[1].leave = 0.0;
+  EXPECT_EQ(chain.log_exit(0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(chain.minimum_length(), 2);
 }
 
 TEST(LeftRightHmm, DiagonalGaussianDensity) {
@@ -234,6 +260,56 @@ TEST(BaumWelch, SkipsSegmentsShorterThanTheShortestPath) {
   train_left_right_hmm(segments, options, &report);
   EXPECT_EQ(report.segments_skipped, 1);
   EXPECT_EQ(report.segments_used, 60);
+}
+
+TEST(BaumWelch, EarlyExitCountsWhereSegmentsEnd) {
+  // Segment {0} can only leave from state 0 early; segment {0, 20} all but surely skips from
+  // state 0 to state 2 and leaves by state 2's skip (any other path is e^-50 less likely). So
+  // state 0 is left once early and skipped from once: leave 1/2, skip 1/2, no stay, no next.
+  LeftRightHmm h = early_exit_hmm();
+  const double ll = baum_welch_step(h, {row({0.0}), row({0.0, 20.0})}, 1e-3);
+  const double expected = std::log(phi(0.0) * 0.2) + std::log(phi(0.0) * 0.2 * phi(0.0) * 0.2);
+  EXPECT_NEAR(ll, expected, 1e-9);
+  EXPECT_NEAR(h.states[0].leave, 0.5, 1e-9);
+  EXPECT_NEAR(h.states[0].skip, 0.5, 1e-9);
+  EXPECT_NEAR(h.states[0].stay, 0.0, 1e-9);
+  EXPECT_NEAR(h.states[0].next, 0.0, 1e-9);
+  EXPECT_NEAR(h.states[2].skip, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(h.states[2].leave, 0.0);
+}
+
+TEST(BaumWelch, EarlyExitStartsAsATenthOfLeavingTheState) {
+  // Segments of 12 frames over 4 states: 3 frames a state, stay 2/3. States 0 and 1 split the
+  // other 1/3 as next 0.8, skip 0.1, early exit 0.1; the last two keep the chain's exits.
+  const std::vector<Eigen::MatrixXd> segments(3, Eigen::MatrixXd::Zero(1, 12));
+  HmmTrainingOptions options;
+  options.states = 4;
+  options.early_exit = true;
+  const LeftRightHmm h = segmental_initialisation(segments, options);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(h.states[i].stay, 2.0 / 3.0, 1e-12);
+    EXPECT_NEAR(h.states[i].next, 0.8 / 3.0, 1e-12);
+    EXPECT_NEAR(h.states[i].skip, 0.1 / 3.0, 1e-12);
+    EXPECT_NEAR(h.states[i].leave, 0.1 / 3.0, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(h.states[2].leave, 0.0);
+  EXPECT_NEAR(h.states[3].next, 1.0 / 3.0, 1e-12);
+  options.early_exit = false;
+  for (const auto& s : segmental_initialisation(segments, options).states) {
+    EXPECT_DOUBLE_EQ(s.leave, 0.0);
+  }
+}
+
+TEST(BaumWelch, EarlyExitKeepsSegmentsShorterThanTheChain) {
+  auto segments = two_level_segments();
+  segments.push_back(Eigen::MatrixXd::Zero(1, 2));
+  HmmTrainingOptions options;
+  options.states = 6;
+  options.early_exit = true;
+  HmmTrainingReport report;
+  train_left_right_hmm(segments, options, &report);
+  EXPECT_EQ(report.segments_skipped, 0);
+  EXPECT_EQ(report.segments_used, 61);
 }
 
 TEST(DurationFloor, ShortestPathIsTheFloorOfTheTenthPercentile) {

@@ -99,6 +99,43 @@ TEST(ModelFile, WrittenModelReadsBackUnchanged) {
   EXPECT_DOUBLE_EQ(out.left.action_transition(1, 0), 1.0);
 }
 
+TEST(ModelFile, OlderModelsHaveNoEarlyExits) {
+  const RecognitionModel m = formats::read_model(write_text(
+      "no-leave.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  for (const CompositeHmm* hand : {&m.left, &m.right}) {
+    for (const auto& a : hand->actions) EXPECT_DOUBLE_EQ(a.hmm.states[0].leave, 0.0);
+  }
+}
+
+std::string early_exit_model_text(const std::string& leave) {
+  std::string text = small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}");
+  // The left hand's idle, its first state: stay 0.75 and next 0.25 become 0.5 and 0.25.
+  const std::string moves = "{stay: 0.75, next: 0.25, skip: 0,";
+  text.replace(text.find(moves, text.find("hands:")), moves.size(),
+               "{stay: 0.5, next: 0.25, skip: 0, leave: " + leave + ",");
+  return text;
+}
+
+TEST(ModelFile, EarlyExitReadsBackAndMustSumToOne) {
+  const RecognitionModel in =
+      formats::read_model(write_text("leave.model.yaml", early_exit_model_text("0.25")));
+  EXPECT_DOUBLE_EQ(in.left.actions[0].hmm.states[0].leave, 0.25);
+  EXPECT_DOUBLE_EQ(in.left.actions[1].hmm.states[0].leave, 0.0);
+  const auto path = std::filesystem::path(::testing::TempDir()) / "leave-round-trip.model.yaml";
+  formats::write_model(path, in);
+  const RecognitionModel out = formats::read_model(path);
+  EXPECT_DOUBLE_EQ(out.left.actions[0].hmm.states[0].leave, 0.25);
+  EXPECT_DOUBLE_EQ(out.left.actions[0].hmm.states[0].stay, 0.5);
+  EXPECT_DOUBLE_EQ(out.left.actions[1].hmm.states[0].leave, 0.0);
+  try {
+    formats::read_model(write_text("leave-bad.model.yaml", early_exit_model_text("0.3")));
+    FAIL() << "expected a FormatError";
+  } catch (const formats::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("stay + next + skip + leave is not 1"), std::string::npos)
+        << e.what();
+  }
+}
+
 // Each hand seeing only its own block: 9 kinematic dimensions and two zones, 11 per state.
 std::string own_hand_model_text(const std::string& state_dims) {
   std::string text = small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}");
