@@ -60,6 +60,11 @@ class SimulatedDecoding : public ::testing::Test {
     floor_model_ = new RecognitionModel(train_recognition_model(test_models::tower_grammar(),
                                                                 default_feature_definition(),
                                                                 layout_zones(), train, with_floor));
+    HmmTrainingOptions with_exits;
+    with_exits.early_exit_actions = {Action::idle};
+    exit_model_ = new RecognitionModel(train_recognition_model(test_models::tower_grammar(),
+                                                               default_feature_definition(),
+                                                               layout_zones(), train, with_exits));
     // The train command's defaults: own hand's block plus the zone dwell and rise features.
     FeatureDefinition with_dwell = default_feature_definition();
     with_dwell.zone_dwell = true;
@@ -79,6 +84,7 @@ class SimulatedDecoding : public ::testing::Test {
     delete model_;
     delete variant_model_;
     delete floor_model_;
+    delete exit_model_;
     delete dwell_model_;
     delete both_hands_model_;
     delete test_;
@@ -117,6 +123,7 @@ class SimulatedDecoding : public ::testing::Test {
   static RecognitionModel* model_;
   static RecognitionModel* variant_model_;
   static RecognitionModel* floor_model_;
+  static RecognitionModel* exit_model_;
   static RecognitionModel* dwell_model_;
   static RecognitionModel* both_hands_model_;
   static std::vector<LabelledSequence>* test_;
@@ -125,6 +132,7 @@ class SimulatedDecoding : public ::testing::Test {
 RecognitionModel* SimulatedDecoding::model_ = nullptr;
 RecognitionModel* SimulatedDecoding::variant_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::floor_model_ = nullptr;
+RecognitionModel* SimulatedDecoding::exit_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::dwell_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::both_hands_model_ = nullptr;
 std::vector<LabelledSequence>* SimulatedDecoding::test_ = nullptr;
@@ -141,6 +149,13 @@ TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithActionVariant
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithDurationFloor) {
   ASSERT_GT(floor_model_->right.state_count(), model_->right.state_count());
   EXPECT_GE(online_agreement(floor_model_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithEarlyExits) {
+  double leave = 0.0;
+  for (const auto& s : exit_model_->right.actions.front().hmm.states) leave += s.leave;
+  ASSERT_GT(leave, 0.0);  // idle, the first action, may leave early
+  EXPECT_GE(online_agreement(exit_model_), 0.999);
 }
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithZoneDwell) {
