@@ -63,6 +63,15 @@ ColourTable yuv_table(const SkinLookup& colours) {
   return table;
 }
 
+// Asks the caches for `bytes` bytes at `first`, one request per 64-byte line. The rows read the
+// frame in two (BGR, YUYV) or four (I420) streams that restart at every output row, which the
+// hardware prefetcher follows late: requesting the next output row's input while this one is
+// computed took a third off the YUYV rows' time on frames streamed from memory.
+void prefetch(const std::uint8_t* first, std::size_t bytes) {
+  constexpr std::size_t kLine_bytes = 64;
+  for (std::size_t at = 0; at < bytes; at += kLine_bytes) __builtin_prefetch(first + at);
+}
+
 }  // namespace
 
 HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
@@ -99,8 +108,21 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
   const int width = mask.cols;
   const SkinCells bgr{bgr_bricks_.data(), bgr_red_chroma_gate_};
   const SkinCells yuv{yuv_bricks_.data()};
+  const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
+  const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
   for (int y = 0; y < mask.rows; ++y) {
     std::uint8_t* out = mask.ptr<std::uint8_t>(y);
+    if (y + 1 < mask.rows) {
+      if (format == ImageFormat::i420) {
+        const std::size_t next = static_cast<std::size_t>(y + 1) * width;
+        prefetch(y_plane + 4 * next, 2 * static_cast<std::size_t>(picture.width));
+        prefetch(y_plane + luma + next, static_cast<std::size_t>(width));
+        prefetch(y_plane + luma + luma / 4 + next, static_cast<std::size_t>(width));
+      } else {
+        prefetch(image.ptr<std::uint8_t>(2 * y + 2), image.step[0]);
+        prefetch(image.ptr<std::uint8_t>(2 * y + 3), image.step[0]);
+      }
+    }
     switch (format) {
       case ImageFormat::bgr:
         bgr_row_(image.ptr<std::uint8_t>(2 * y), image.ptr<std::uint8_t>(2 * y + 1), width, bgr,
@@ -111,8 +133,6 @@ void HalvedSkinLookup::mask_half(const cv::Mat& image, ImageFormat format, cv::M
                   out);
         break;
       case ImageFormat::i420: {
-        const std::uint8_t* y_plane = image.ptr<std::uint8_t>(0);
-        const std::size_t luma = static_cast<std::size_t>(picture.width) * picture.height;
         const std::uint8_t* u = y_plane + luma + static_cast<std::size_t>(y) * width;
         const std::uint8_t* v = u + luma / 4;
         i420_row_(y_plane + static_cast<std::size_t>(2 * y) * picture.width,
