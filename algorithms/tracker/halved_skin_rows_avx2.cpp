@@ -27,27 +27,28 @@ __m256i exact_mean(__m256i x, __m256i y, __m256i odd_xy, __m256i odd_rs) {
   return _mm256_sub_epi8(_mm256_avg_epu8(x, y), too_high);
 }
 
-// brick_index of eight colours c0 | c1 << 8 | c2 << 16.
+// brick_index of eight colours c0 | c1 << 8 | c2 << 16, in 7 operations where shifting and masking
+// each field takes 13: byte multiply-adds place the high six bits of the channels, (c0 >> 2) << 6
+// | (c1 >> 2) << 12 as 16 * ((c0 & 0xFC) + 64 (c1 & 0xFC)) and (c2 >> 2) << 18 as 2^14 * 4 (c2 &
+// 0xFC), and the low two bits, (c0 & 3) + 4 (c1 & 3) + 16 (c2 & 3). No sum leaves its field, and
+// none exceeds a signed 16-bit lane (at most 16 380) before the word multiply-adds.
 __m256i brick_index(__m256i colour) {
-  const auto field = [](__m256i v, int bits) {
-    return _mm256_and_si256(v, _mm256_set1_epi32(bits));
-  };
-  __m256i index = field(_mm256_slli_epi32(colour, 4), 0xFC0);
-  index = _mm256_or_si256(index, field(_mm256_slli_epi32(colour, 2), 0x3F000));
-  index = _mm256_or_si256(index, field(colour, 0xFC0003));
-  index = _mm256_or_si256(index, field(_mm256_srli_epi32(colour, 6), 0xC));
-  return _mm256_or_si256(index, field(_mm256_srli_epi32(colour, 12), 0x30));
+  const __m256i high_bits = _mm256_set1_epi32(0xFCFCFC);
+  const __m256i high =
+      _mm256_maddubs_epi16(_mm256_and_si256(colour, high_bits), _mm256_set1_epi32(0x00044001));
+  const __m256i low =
+      _mm256_maddubs_epi16(_mm256_andnot_si256(high_bits, colour), _mm256_set1_epi32(0x00100401));
+  return _mm256_add_epi32(_mm256_madd_epi16(high, _mm256_set1_epi32(0x40000010)),
+                          _mm256_madd_epi16(low, _mm256_set1_epi32(0x00010001)));
 }
 
-// 0 or -1 per 32-bit lane: the table's bit of each colour.
+// 0 or -1 per 32-bit lane: the table's bit of each colour, shifted up to the sign and spread.
 __m256i skin_lanes(const SkinCells& table, __m256i colour) {
   const __m256i index = brick_index(colour);
   const __m256i words = _mm256_i32gather_epi32(reinterpret_cast<const int*>(table.bricks),
                                                _mm256_srli_epi32(index, 5), 4);
-  const __m256i bit =
-      _mm256_and_si256(_mm256_srlv_epi32(words, _mm256_and_si256(index, _mm256_set1_epi32(31))),
-                       _mm256_set1_epi32(1));
-  return _mm256_sub_epi32(_mm256_setzero_si256(), bit);
+  const __m256i up_to_sign = _mm256_andnot_si256(index, _mm256_set1_epi32(31));  // 31 - bit
+  return _mm256_srai_epi32(_mm256_sllv_epi32(words, up_to_sign), 31);
 }
 
 // Sixteen decisions from colours whose lanes hold pixels (0-3 | 8-11) in `first` and (4-7 |
