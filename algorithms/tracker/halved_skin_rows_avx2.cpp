@@ -100,18 +100,22 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
                    const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kBlocks_px <= width; x += kBlocks_px) {
-    // As yuyv_colours, on 32 contiguous bytes: eight pixels per register, four per lane.
+    // As yuyv_colours, on 32 contiguous bytes: eight pixels per register, four per lane. Y is
+    // summed in 16-bit lanes, (Y0 + Y1 of both rows + 2) >> 2, U and V are the rows' pavgb.
     __m256i colour[2];
+    const __m256i luma = _mm256_set1_epi32(0x00FF00FF);
+    const __m256i chroma_to_1_2 =
+        _mm256_setr_epi8(-128, 1, 3, -128, -128, 5, 7, -128, -128, 9, 11, -128, -128, 13, 15, -128,
+                         -128, 1, 3, -128, -128, 5, 7, -128, -128, 9, 11, -128, -128, 13, 15, -128);
     for (int k = 0; k < 2; ++k) {
       const std::size_t at = 4 * static_cast<std::size_t>(x) + 32 * k;
       const __m256i t_k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(top + at));
       const __m256i b_k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bottom + at));
-      const __m256i a = _mm256_avg_epu8(t_k, b_k), odd = _mm256_xor_si256(t_k, b_k);
-      const __m256i y = exact_mean(a, _mm256_srli_epi32(a, 16), odd, _mm256_srli_epi32(odd, 16));
-      colour[k] =
-          _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(y, _mm256_set1_epi32(0xFF)),
-                                          _mm256_and_si256(a, _mm256_set1_epi32(0xFF00))),
-                          _mm256_and_si256(_mm256_srli_epi32(a, 8), _mm256_set1_epi32(0xFF0000)));
+      const __m256i sums = _mm256_madd_epi16(
+          _mm256_add_epi16(_mm256_and_si256(t_k, luma), _mm256_and_si256(b_k, luma)),
+          _mm256_set1_epi16(1));
+      const __m256i y = _mm256_srli_epi32(_mm256_add_epi32(sums, _mm256_set1_epi32(2)), 2);
+      colour[k] = _mm256_or_si256(y, _mm256_shuffle_epi8(_mm256_avg_epu8(t_k, b_k), chroma_to_1_2));
     }
     // Pixels (0-3 | 4-7) and (8-11 | 12-15); look_up wants (0-3 | 8-11) and (4-7 | 12-15).
     look_up(table, _mm256_permute2x128_si256(colour[0], colour[1], 0x20),
@@ -124,13 +128,16 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kBlocks_px <= width; x += kBlocks_px) {
-    // 32 luma bytes of each row are the two blocks' 16, one per lane.
+    // 32 luma bytes of each row are the two blocks' 16, one per lane; each mean is the sum of
+    // the two rows' horizontal pair sums (pmaddubsw), plus 2, over 4, in a 16-bit lane.
     const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(y_top + 2 * x));
     const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(y_bottom + 2 * x));
-    const __m256i a = _mm256_avg_epu8(t, b), odd = _mm256_xor_si256(t, b);
-    const __m256i y =
-        _mm256_and_si256(exact_mean(a, _mm256_srli_epi16(a, 8), odd, _mm256_srli_epi16(odd, 8)),
-                         _mm256_set1_epi16(0x00FF));
+    const __m256i ones = _mm256_set1_epi8(1);
+    const __m256i y = _mm256_srli_epi16(
+        _mm256_add_epi16(
+            _mm256_add_epi16(_mm256_maddubs_epi16(t, ones), _mm256_maddubs_epi16(b, ones)),
+            _mm256_set1_epi16(2)),
+        2);
     const auto chroma = [x](const std::uint8_t* plane) {
       return _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(plane + x)));
     };
