@@ -27,27 +27,28 @@ __m256i exact_mean(__m256i x, __m256i y, __m256i odd_xy, __m256i odd_rs) {
   return _mm256_sub_epi8(_mm256_avg_epu8(x, y), too_high);
 }
 
-// brick_index of eight colours c0 | c1 << 8 | c2 << 16.
+// brick_index of eight colours c0 | c1 << 8 | c2 << 16, in 7 operations where shifting and masking
+// each field takes 13: byte multiply-adds place the high six bits of the channels, (c0 >> 2) << 6
+// | (c1 >> 2) << 12 as 16 * ((c0 & 0xFC) + 64 (c1 & 0xFC)) and (c2 >> 2) << 18 as 2^14 * 4 (c2 &
+// 0xFC), and the low two bits, (c0 & 3) + 4 (c1 & 3) + 16 (c2 & 3). No sum leaves its field, and
+// none exceeds a signed 16-bit lane (at most 16 380) before the word multiply-adds.
 __m256i brick_index(__m256i colour) {
-  const auto field = [](__m256i v, int bits) {
-    return _mm256_and_si256(v, _mm256_set1_epi32(bits));
-  };
-  __m256i index = field(_mm256_slli_epi32(colour, 4), 0xFC0);
-  index = _mm256_or_si256(index, field(_mm256_slli_epi32(colour, 2), 0x3F000));
-  index = _mm256_or_si256(index, field(colour, 0xFC0003));
-  index = _mm256_or_si256(index, field(_mm256_srli_epi32(colour, 6), 0xC));
-  return _mm256_or_si256(index, field(_mm256_srli_epi32(colour, 12), 0x30));
+  const __m256i high_bits = _mm256_set1_epi32(0xFCFCFC);
+  const __m256i high =
+      _mm256_maddubs_epi16(_mm256_and_si256(colour, high_bits), _mm256_set1_epi32(0x00044001));
+  const __m256i low =
+      _mm256_maddubs_epi16(_mm256_andnot_si256(high_bits, colour), _mm256_set1_epi32(0x00100401));
+  return _mm256_add_epi32(_mm256_madd_epi16(high, _mm256_set1_epi32(0x40000010)),
+                          _mm256_madd_epi16(low, _mm256_set1_epi32(0x00010001)));
 }
 
-// 0 or -1 per 32-bit lane: the table's bit of each colour.
+// 0 or -1 per 32-bit lane: the table's bit of each colour, shifted up to the sign and spread.
 __m256i skin_lanes(const SkinCells& table, __m256i colour) {
   const __m256i index = brick_index(colour);
   const __m256i words = _mm256_i32gather_epi32(reinterpret_cast<const int*>(table.bricks),
                                                _mm256_srli_epi32(index, 5), 4);
-  const __m256i bit =
-      _mm256_and_si256(_mm256_srlv_epi32(words, _mm256_and_si256(index, _mm256_set1_epi32(31))),
-                       _mm256_set1_epi32(1));
-  return _mm256_sub_epi32(_mm256_setzero_si256(), bit);
+  const __m256i up_to_sign = _mm256_andnot_si256(index, _mm256_set1_epi32(31));  // 31 - bit
+  return _mm256_srai_epi32(_mm256_sllv_epi32(words, up_to_sign), 31);
 }
 
 // Sixteen decisions from colours whose lanes hold pixels (0-3 | 8-11) in `first` and (4-7 |
@@ -99,18 +100,22 @@ void skin_row_yuyv(const std::uint8_t* top, const std::uint8_t* bottom, int widt
                    const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kBlocks_px <= width; x += kBlocks_px) {
-    // As yuyv_colours, on 32 contiguous bytes: eight pixels per register, four per lane.
+    // As yuyv_colours, on 32 contiguous bytes: eight pixels per register, four per lane. Y is
+    // summed in 16-bit lanes, (Y0 + Y1 of both rows + 2) >> 2, U and V are the rows' pavgb.
     __m256i colour[2];
+    const __m256i luma = _mm256_set1_epi32(0x00FF00FF);
+    const __m256i chroma_to_1_2 =
+        _mm256_setr_epi8(-128, 1, 3, -128, -128, 5, 7, -128, -128, 9, 11, -128, -128, 13, 15, -128,
+                         -128, 1, 3, -128, -128, 5, 7, -128, -128, 9, 11, -128, -128, 13, 15, -128);
     for (int k = 0; k < 2; ++k) {
       const std::size_t at = 4 * static_cast<std::size_t>(x) + 32 * k;
       const __m256i t_k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(top + at));
       const __m256i b_k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bottom + at));
-      const __m256i a = _mm256_avg_epu8(t_k, b_k), odd = _mm256_xor_si256(t_k, b_k);
-      const __m256i y = exact_mean(a, _mm256_srli_epi32(a, 16), odd, _mm256_srli_epi32(odd, 16));
-      colour[k] =
-          _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(y, _mm256_set1_epi32(0xFF)),
-                                          _mm256_and_si256(a, _mm256_set1_epi32(0xFF00))),
-                          _mm256_and_si256(_mm256_srli_epi32(a, 8), _mm256_set1_epi32(0xFF0000)));
+      const __m256i sums = _mm256_madd_epi16(
+          _mm256_add_epi16(_mm256_and_si256(t_k, luma), _mm256_and_si256(b_k, luma)),
+          _mm256_set1_epi16(1));
+      const __m256i y = _mm256_srli_epi32(_mm256_add_epi32(sums, _mm256_set1_epi32(2)), 2);
+      colour[k] = _mm256_or_si256(y, _mm256_shuffle_epi8(_mm256_avg_epu8(t_k, b_k), chroma_to_1_2));
     }
     // Pixels (0-3 | 4-7) and (8-11 | 12-15); look_up wants (0-3 | 8-11) and (4-7 | 12-15).
     look_up(table, _mm256_permute2x128_si256(colour[0], colour[1], 0x20),
@@ -123,13 +128,16 @@ void skin_row_i420(const std::uint8_t* y_top, const std::uint8_t* y_bottom, cons
                    const std::uint8_t* v, int width, const SkinCells& table, std::uint8_t* mask) {
   int x = 0;
   for (; x + kBlocks_px <= width; x += kBlocks_px) {
-    // 32 luma bytes of each row are the two blocks' 16, one per lane.
+    // 32 luma bytes of each row are the two blocks' 16, one per lane; each mean is the sum of
+    // the two rows' horizontal pair sums (pmaddubsw), plus 2, over 4, in a 16-bit lane.
     const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(y_top + 2 * x));
     const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(y_bottom + 2 * x));
-    const __m256i a = _mm256_avg_epu8(t, b), odd = _mm256_xor_si256(t, b);
-    const __m256i y =
-        _mm256_and_si256(exact_mean(a, _mm256_srli_epi16(a, 8), odd, _mm256_srli_epi16(odd, 8)),
-                         _mm256_set1_epi16(0x00FF));
+    const __m256i ones = _mm256_set1_epi8(1);
+    const __m256i y = _mm256_srli_epi16(
+        _mm256_add_epi16(
+            _mm256_add_epi16(_mm256_maddubs_epi16(t, ones), _mm256_maddubs_epi16(b, ones)),
+            _mm256_set1_epi16(2)),
+        2);
     const auto chroma = [x](const std::uint8_t* plane) {
       return _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(plane + x)));
     };
