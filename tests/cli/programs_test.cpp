@@ -110,8 +110,10 @@ TEST(Programs, DaemonTracksBothHandsOfTheReplay) {
   const ProgramRun r = run_program((kBin / "handgridd").string() + " --config " + config.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("stopped after 90 frame pairs"), std::string::npos) << r.output;
-  // At least one live line shows both hands with numbers.
-  const std::regex both_hands(R"(left=\( *[0-9.-]+ +[0-9.-]+ +[0-9.-]+\) right=\( *[0-9.-]+)");
+  // At least one live line shows both hands with numbers, before or after the left hand's action
+  // (on a fast machine every line may come after the decoder's latency).
+  const std::regex both_hands(
+      R"(left=\( *[0-9.-]+ +[0-9.-]+ +[0-9.-]+\) +(\w+ +)?right=\( *[0-9.-]+)");
   EXPECT_TRUE(std::regex_search(r.output, both_hands)) << r.output;
   // Once the decoder's latency has passed, each line names the recognised action of both hands.
   const std::regex actions(R"(left=\([^)]*\) (idle|reach_bolt|grasp_bolt|retract_bolt|assemble) +)"
