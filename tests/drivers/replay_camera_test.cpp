@@ -113,11 +113,9 @@ TEST(ReplayCamera, RecordedSpeedSkipsFramesOverdueForASlowReader) {
   CameraFrame frame;
   ASSERT_EQ(camera.next(frame, std::chrono::milliseconds(10)), CaptureStatus::frame);
   const auto read_at = std::chrono::steady_clock::now() - clock->start();
-  // How far the test itself was late bounds which frame may be the one due.
-  const auto late_frames =
-      (read_at - std::chrono::milliseconds(130)) / std::chrono::milliseconds(20);
+  // A test woken late may be given a later frame, but never one not due when it was read.
   EXPECT_GE(frame.t_us, 120'000);
-  EXPECT_LE(frame.t_us, 120'000 + 20'000 * late_frames);
+  EXPECT_LE(frame.t_us, 20'000 * (read_at / std::chrono::milliseconds(20)));
   EXPECT_EQ(frame.sequence, frame.t_us / 20'000) << "the skipped frames are a sequence gap";
   EXPECT_EQ(frame.image.at<cv::Vec3b>(0, 0)[0], frame.t_us / 20'000);
   EXPECT_EQ(camera.health().dropped, static_cast<std::uint64_t>(frame.sequence));
