@@ -24,12 +24,15 @@ add_library(handgrid_tracker STATIC
   ${PROJECT_SOURCE_DIR}/algorithms/geometry/triangulation.cpp
 )
 handgrid_target_defaults(handgrid_tracker)
-# The SSSE3 BGR row and the AVX2 rows are compiled for their instruction sets alone and chosen at
-# run time (x86-64's baseline is SSE2).
+# The SSSE3 BGR row, the AVX2 rows and the AVX-512 BGR row are compiled for their instruction sets
+# alone and chosen at run time (x86-64's baseline is SSE2).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_sources(handgrid_tracker PRIVATE halved_skin_rows_ssse3.cpp halved_skin_rows_avx2.cpp)
+  target_sources(handgrid_tracker PRIVATE halved_skin_rows_ssse3.cpp halved_skin_rows_avx2.cpp
+                                          halved_skin_rows_avx512.cpp)
   set_source_files_properties(halved_skin_rows_ssse3.cpp PROPERTIES COMPILE_OPTIONS -mssse3)
   set_source_files_properties(halved_skin_rows_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(halved_skin_rows_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512bw;-mavx512vl;-mavx512vbmi;-mbmi2")
 endif()
 # NEON integral rows and skin fractions: every AArch64 core has NEON; other targets build the
 # portable definitions alone.

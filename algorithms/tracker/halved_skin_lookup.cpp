@@ -92,6 +92,10 @@ HalvedSkinLookup::HalvedSkinLookup(const SkinLookup& colours)
     yuyv_unhalved_row_ = avx2::skin_row_yuyv_unhalved;
     i420_unhalved_row_ = avx2::skin_row_i420_unhalved;
     bgr_row_variant_ = yuv_row_variant_ = "avx2";
+    if (avx512::available()) {
+      bgr_row_ = avx512::skin_row_bgr;
+      bgr_row_variant_ = "avx512";
+    }
   } else if (ssse3::available()) {
     bgr_row_ = ssse3::skin_row_bgr;
     bgr_row_variant_ = "ssse3";

@@ -100,6 +100,14 @@ void skin_row_yuyv_unhalved(const std::uint8_t* row, int width, const SkinCells&
 void skin_row_i420_unhalved(const std::uint8_t* y, const std::uint8_t* u, const std::uint8_t* v,
                             int width, const SkinCells& table, std::uint8_t* mask);
 }  // namespace avx2
+
+// The BGR row with AVX-512 (F, BW, VL, VBMI) and BMI2, equal to the scalar one; call only when
+// available().
+namespace avx512 {
+bool available();
+void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
+                  const SkinCells& table, std::uint8_t* mask);
+}  // namespace avx512
 #endif
 
 // Which variant skin_row_* runs in this build: "sse2", "neon" or "scalar".

@@ -92,7 +92,7 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
     word = kind == 0 ? 0 : (kind == 1 ? ~std::uint64_t{0} : (std::uint64_t{rng()} << 32) | rng());
   }
   const SkinCells table{bricks.data()};
-  for (const int width : {1, 7, 8, 9, 16, 17, 24, 37, 320}) {
+  for (const int width : {1, 7, 8, 9, 16, 17, 24, 31, 32, 33, 37, 64, 65, 320}) {
     std::vector<std::uint8_t> top(6 * width), bottom(6 * width), u(width), v(width);
     for (auto* row : {&top, &bottom, &u, &v}) {
       for (std::uint8_t& byte : *row) byte = static_cast<std::uint8_t>(rng());
@@ -111,6 +111,10 @@ TEST(HalvedSkin, VectorRowsEqualTheScalarDefinition) {
     if (avx2::available()) {
       avx2::skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
       EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", avx2";
+    }
+    if (avx512::available()) {
+      avx512::skin_row_bgr(top.data(), bottom.data(), width, table, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", avx512";
     }
 #endif
     skin_row_yuyv(top.data(), bottom.data(), width, table, vector.data());
@@ -159,14 +163,21 @@ std::vector<Rows> vector_rows() {
   if (avx2::available()) {
     rows.push_back({"avx2", avx2::skin_row_bgr, avx2::skin_row_yuyv, avx2::skin_row_i420});
   }
+  if (avx512::available()) {
+    rows.push_back(
+        {"avx512 (BGR)", avx512::skin_row_bgr, avx2::skin_row_yuyv, avx2::skin_row_i420});
+  }
 #endif
   return rows;
 }
 
-// Sixteen output pixels (one AVX2 step, two SSE2 steps) against hand-computed decisions: each
-// pixel has one of two colours, in an irregular pattern, and only one of them is skin.
+// Thirty-two output pixels (one AVX-512 BGR step, two AVX2 steps, four SSE2 steps) against
+// hand-computed decisions: each pixel has one of two colours, in an irregular pattern, and only
+// one of them is skin.
 TEST(HalvedSkin, VectorRowsDecideEachPixelOfAStep) {
-  const auto second_colour = [](int j) { return (0x2C71u >> j) & 1u; };  // pixels 0 4 5 6 10 11 13
+  constexpr int kPixels = 32;
+  // Pixels 0 4 5 6 10 11 13, 17 18 19 25 27 28 31.
+  const auto second_colour = [](int j) { return (0x9A0E2C71u >> j) & 1u; };
   std::vector<std::uint64_t> bgr_bricks(kColourBrickCount, 0), yuv_bricks(kColourBrickCount, 0);
   // BGR: output pixel j's four inputs are all (12 or 13, 42, 200), so its mean is that colour:
   // (12, 42, 200) is brick 3 | 10 << 6 | 50 << 12, bit 0 | 2 << 2 = 8; (13, 42, 200) bit 9.
@@ -175,28 +186,29 @@ TEST(HalvedSkin, VectorRowsDecideEachPixelOfAStep) {
   // 25 | 22 << 6 | 40 << 12, bit 0 | 2 << 2 | 0 << 4 = 8; (101, 90, 160) bit 9 of the same word.
   yuv_bricks[25 | (22 << 6) | (40 << 12)] = std::uint64_t{1} << 9;
   const SkinCells bgr_table{bgr_bricks.data()}, yuv_table{yuv_bricks.data()};
-  std::vector<std::uint8_t> bgr(6 * 16), y_plane(32), u(16, 90), v(16, 160), yuyv(4 * 16);
-  for (int i = 0; i < 32; ++i) {
+  std::vector<std::uint8_t> bgr(6 * kPixels), y_plane(2 * kPixels), u(kPixels, 90), v(kPixels, 160),
+      yuyv(4 * kPixels);
+  for (int i = 0; i < 2 * kPixels; ++i) {
     bgr[3 * i] = static_cast<std::uint8_t>(12 + second_colour(i / 2));
     bgr[3 * i + 1] = 42;
     bgr[3 * i + 2] = 200;
     y_plane[i] = static_cast<std::uint8_t>(100 + second_colour(i / 2));
   }
-  for (int j = 0; j < 16; ++j) {
+  for (int j = 0; j < kPixels; ++j) {
     yuyv[4 * j] = yuyv[4 * j + 2] = static_cast<std::uint8_t>(100 + second_colour(j));
     yuyv[4 * j + 1] = 90;
     yuyv[4 * j + 3] = 160;
   }
   for (const Rows& rows : vector_rows()) {
-    std::vector<std::uint8_t> mask(16, 7);
-    rows.bgr(bgr.data(), bgr.data(), 16, bgr_table, mask.data());
-    for (int j = 0; j < 16; ++j)
+    std::vector<std::uint8_t> mask(kPixels, 7);
+    rows.bgr(bgr.data(), bgr.data(), kPixels, bgr_table, mask.data());
+    for (int j = 0; j < kPixels; ++j)
       EXPECT_EQ(mask[j], second_colour(j) ? 0 : 255) << rows.name << " BGR " << j;
-    rows.i420(y_plane.data(), y_plane.data(), u.data(), v.data(), 16, yuv_table, mask.data());
-    for (int j = 0; j < 16; ++j)
+    rows.i420(y_plane.data(), y_plane.data(), u.data(), v.data(), kPixels, yuv_table, mask.data());
+    for (int j = 0; j < kPixels; ++j)
       EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << rows.name << " I420 " << j;
-    rows.yuyv(yuyv.data(), yuyv.data(), 16, yuv_table, mask.data());
-    for (int j = 0; j < 16; ++j)
+    rows.yuyv(yuyv.data(), yuyv.data(), kPixels, yuv_table, mask.data());
+    for (int j = 0; j < kPixels; ++j)
       EXPECT_EQ(mask[j], second_colour(j) ? 255 : 0) << rows.name << " YUYV " << j;
   }
 }
@@ -255,7 +267,7 @@ TEST(HalvedSkin, GatedBgrRowsEqualTheScalarDefinition) {
     }
   }
   const SkinCells gated{bricks.data(), true};
-  for (const int width : {8, 9, 37, 320}) {
+  for (const int width : {8, 9, 37, 65, 320}) {
     std::vector<std::uint8_t> top(6 * width), bottom(6 * width);
     // Blocks of 16 input pixels alternate between reddish (most pass) and random (most fail).
     for (auto* row : {&top, &bottom}) {
@@ -278,6 +290,10 @@ TEST(HalvedSkin, GatedBgrRowsEqualTheScalarDefinition) {
     if (avx2::available()) {
       avx2::skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
       EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", avx2";
+    }
+    if (avx512::available()) {
+      avx512::skin_row_bgr(top.data(), bottom.data(), width, gated, vector.data());
+      EXPECT_EQ(vector, scalar_mask) << "BGR, width " << width << ", avx512";
     }
 #endif
   }

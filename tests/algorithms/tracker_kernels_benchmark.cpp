@@ -126,11 +126,18 @@ void BM_SkinRows(benchmark::State& state) {
     i420 = avx2::skin_row_i420;
   }
   if (state.range(1) == 2) bgr = ssse3::skin_row_bgr;
-  state.SetLabel(state.range(1) == 0 ? skin_row_variant()
-                                     : (state.range(1) == 1 ? "avx2" : "ssse3"));
+  if (state.range(1) == 3) {
+    if (!avx512::available()) {
+      state.SkipWithError("this CPU has no AVX-512 VBMI");
+      return;
+    }
+    bgr = avx512::skin_row_bgr;
+  }
+  static const char* const kVariants[] = {skin_row_variant(), "avx2", "ssse3", "avx512"};
+  state.SetLabel(kVariants[state.range(1)]);
 #else
   if (state.range(1) != 0) {
-    state.SkipWithError("the AVX2 and SSSE3 rows are x86-64 code");
+    state.SkipWithError("the AVX2, AVX-512 and SSSE3 rows are x86-64 code");
     return;
   }
   state.SetLabel(skin_row_variant());
@@ -219,6 +226,7 @@ BENCHMARK(BM_SkinRows)
     ->Args({static_cast<int>(ImageFormat::bgr), 0})
     ->Args({static_cast<int>(ImageFormat::bgr), 2})
     ->Args({static_cast<int>(ImageFormat::bgr), 1})
+    ->Args({static_cast<int>(ImageFormat::bgr), 3})
     ->Args({static_cast<int>(ImageFormat::yuyv), 0})
     ->Args({static_cast<int>(ImageFormat::yuyv), 1})
     ->Args({static_cast<int>(ImageFormat::i420), 0})
