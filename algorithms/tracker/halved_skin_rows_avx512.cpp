@@ -15,32 +15,39 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
 
-#include <algorithm>
 #include <cstddef>
-#include <cstring>
 
 namespace handgrid::tracker::avx512 {
 namespace {
 
 constexpr int kStep_px = 32;  // output pixels per step, 192 input bytes of each row
-constexpr __mmask64 kAll_bytes = ~__mmask64{0};
-// The last register's right neighbours would reach 3 bytes past the step, which may be past the
-// picture; those bytes only feed means that no output pixel uses.
-constexpr __mmask64 kInside_step = kAll_bytes >> 3;
 
-// (p + q + r + s + 2) >> 2 per byte, for p, q at `t`, `b` and r, s at `t + 3`, `b + 3`: the mean
+// (p + q + r + s + 2) >> 2 per byte from p, q (the two rows) and r, s (their bytes 3 on): the mean
 // of the vertical rounded-up means x and y is one too high exactly when x + y is odd and either
 // vertical pair rounded up (the identity of halved_skin_sse2.hpp's exact_mean).
-__m512i exact_means(const std::uint8_t* t, const std::uint8_t* b, __mmask64 right_inside) {
-  const __m512i p = _mm512_loadu_si512(t), q = _mm512_loadu_si512(b);
-  const __m512i r = _mm512_maskz_loadu_epi8(right_inside, t + 3);
-  const __m512i s = _mm512_maskz_loadu_epi8(right_inside, b + 3);
+__m512i exact_means(__m512i p, __m512i q, __m512i r, __m512i s) {
   const __m512i x = _mm512_avg_epu8(p, q), y = _mm512_avg_epu8(r, s);
   // 0xF6 = A | (B ^ C), 0x60 = A & (B ^ C).
   const __m512i either_rounded = _mm512_ternarylogic_epi32(_mm512_xor_si512(p, q), r, s, 0xF6);
   const __m512i too_high =
       _mm512_and_si512(_mm512_ternarylogic_epi32(either_rounded, x, y, 0x60), _mm512_set1_epi8(1));
   return _mm512_sub_epi8(_mm512_avg_epu8(x, y), too_high);
+}
+
+// The means of the 64 bytes at `t` and `b` with their right neighbours loaded from memory.
+__m512i exact_means(const std::uint8_t* t, const std::uint8_t* b) {
+  return exact_means(_mm512_loadu_si512(t), _mm512_loadu_si512(b), _mm512_loadu_si512(t + 3),
+                     _mm512_loadu_si512(b + 3));
+}
+
+// The same for a step's last 64 bytes, whose right neighbours would reach 3 bytes past the step
+// and maybe past the picture: they are the bytes moved down by 3 (vpermb) instead; the 3 that
+// wrap around only feed means that no output pixel uses. A masked load (vmovdqu8) would be
+// exact too, but took a fifth of the row's time on AMD Zen 5.
+__m512i exact_means_at_end(const std::uint8_t* t, const std::uint8_t* b, __m512i down_by_3) {
+  const __m512i p = _mm512_loadu_si512(t), q = _mm512_loadu_si512(b);
+  return exact_means(p, q, _mm512_permutexvar_epi8(down_by_3, p),
+                     _mm512_permutexvar_epi8(down_by_3, q));
 }
 
 // vpermt2b control: dword lane j takes bytes first + 6j .. first + 6j + 2 of the 128 bytes of two
@@ -82,9 +89,26 @@ __mmask16 red_chroma_gate(__m512i colour) {
   return _mm512_mask_cmpge_epu32_mask(red_largest, chroma_x8, r);
 }
 
-// Output pixels per chunk: the candidates' indices and bits of a chunk stay on the stack.
-constexpr int kChunk_steps = 8;
-constexpr int kChunk_px = kChunk_steps * kStep_px;
+// The decisions of 32 colours (pixels 0-15 in `low`, 16-31 in `high`) under the red-chroma gate.
+std::uint32_t gated_skin_bits(const SkinCells& table, __m512i low, __m512i high) {
+  const __mmask16 low_in = red_chroma_gate(low), high_in = red_chroma_gate(high);
+  const std::uint32_t in = _cvtmask32_u32(_mm512_kunpackw(high_in, low_in));
+  if (in == 0) return 0;
+  // Lanes past the candidates hold index 0, a valid read whose bit is masked off.
+  const __m512i low_index = _mm512_maskz_compress_epi32(low_in, brick_index(low));
+  const __m512i high_index = _mm512_maskz_compress_epi32(high_in, brick_index(high));
+  const int low_n = __builtin_popcount(low_in), high_n = __builtin_popcount(high_in);
+  const std::uint32_t high_lanes = (1u << high_n) - 1;  // high_n <= 16
+  std::uint32_t skin;
+  if (low_n + high_n <= 16) {
+    const __m512i both = _mm512_mask_expand_epi32(low_index, high_lanes << low_n, high_index);
+    skin = skin_bits(table, both) & ((1u << (low_n + high_n)) - 1);
+  } else {
+    skin = (skin_bits(table, low_index) & ((1u << low_n) - 1)) |
+           ((skin_bits(table, high_index) & high_lanes) << low_n);
+  }
+  return _pdep_u32(skin, in);
+}
 
 }  // namespace
 
@@ -95,55 +119,36 @@ bool available() {
 }
 
 // A gather costs the same per lane whether the lane is masked or not (AMD Zen 5: about two thirds
-// of the row's time went to them), so the row reads the table only for candidates: pixels that
-// pass the red-chroma gate when the table allows it (most of a frame does not), else all. Per
-// chunk of eight steps: (1) means, brick indices and the gate, the candidates' indices compressed
-// into one dense array; (2) a gather per sixteen candidates, their bits packed in order; (3) per
-// step, its candidates' bits deposited (pdep) at their pixels' places in the 32-pixel mask.
+// of the row's time went to them), so when the table allows the red-chroma gate the row reads it
+// only for candidates, the pixels that pass the gate (a fifth of the simulated frames): a step's
+// candidates are compressed into one register when at most sixteen (one gather instead of two),
+// steps without any skip the table, and the bits are deposited (pdep) back at their pixels.
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                   const SkinCells& table, std::uint8_t* mask) {
   // Pixels 0-15 are mean bytes 0..92 (registers 0 and 1), pixels 16-31 bytes 96..188 (1 and 2).
   const __m512i low_pixels = colour_permute(0), high_pixels = colour_permute(96 - 64);
+  const __m512i down_by_3 = _mm512_add_epi8(
+      _mm512_set_epi8(63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48, 47, 46, 45,
+                      44, 43, 42, 41, 40, 39, 38, 37, 36, 35, 34, 33, 32, 31, 30, 29, 28, 27, 26,
+                      25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5,
+                      4, 3, 2, 1, 0),
+      _mm512_set1_epi8(3));  // vpermb reads the index mod 64
   int x = 0;
-  while (x + kStep_px <= width) {
-    const int steps = std::min(kChunk_steps, (width - x) / kStep_px);
-    alignas(64) std::uint32_t indices[kChunk_px + 16];
-    std::uint32_t candidates[kChunk_steps];
-    int count = 0;
-    for (int step = 0; step < steps; ++step) {
-      const std::size_t at = 6 * static_cast<std::size_t>(x + step * kStep_px);
-      const __m512i m0 = exact_means(top + at, bottom + at, kAll_bytes);
-      const __m512i m1 = exact_means(top + at + 64, bottom + at + 64, kAll_bytes);
-      const __m512i m2 = exact_means(top + at + 128, bottom + at + 128, kInside_step);
-      const __m512i low = _mm512_maskz_permutex2var_epi8(kColourBytes, m0, low_pixels, m1);
-      const __m512i high = _mm512_maskz_permutex2var_epi8(kColourBytes, m1, high_pixels, m2);
-      const __mmask16 low_in = table.red_chroma_gate ? red_chroma_gate(low) : 0xFFFF;
-      const __mmask16 high_in = table.red_chroma_gate ? red_chroma_gate(high) : 0xFFFF;
-      _mm512_storeu_si512(indices + count, _mm512_maskz_compress_epi32(low_in, brick_index(low)));
-      count += __builtin_popcount(low_in);
-      _mm512_storeu_si512(indices + count, _mm512_maskz_compress_epi32(high_in, brick_index(high)));
-      count += __builtin_popcount(high_in);
-      candidates[step] = _cvtmask32_u32(_mm512_kunpackw(high_in, low_in));
+  for (; x + kStep_px <= width; x += kStep_px) {
+    const std::size_t at = 6 * static_cast<std::size_t>(x);
+    const __m512i m0 = exact_means(top + at, bottom + at);
+    const __m512i m1 = exact_means(top + at + 64, bottom + at + 64);
+    const __m512i m2 = exact_means_at_end(top + at + 128, bottom + at + 128, down_by_3);
+    const __m512i low = _mm512_maskz_permutex2var_epi8(kColourBytes, m0, low_pixels, m1);
+    const __m512i high = _mm512_maskz_permutex2var_epi8(kColourBytes, m1, high_pixels, m2);
+    std::uint32_t skin;
+    if (!table.red_chroma_gate) {
+      skin = skin_bits(table, brick_index(low)) |
+             (std::uint32_t{skin_bits(table, brick_index(high))} << 16);
+    } else {
+      skin = gated_skin_bits(table, low, high);
     }
-    // The last gather's lanes past `count` read word 0; their bits are never deposited.
-    _mm512_storeu_si512(indices + count, _mm512_setzero_si512());
-    alignas(64) std::uint16_t bits[kChunk_px / 16 + 8] = {};
-    for (int i = 0; i < count; i += 16) {
-      bits[i / 16] = skin_bits(table, _mm512_load_si512(indices + i));
-    }
-    const auto* stream = reinterpret_cast<const std::uint8_t*>(bits);
-    int read = 0;
-    for (int step = 0; step < steps; ++step) {
-      std::uint64_t next;
-      std::memcpy(&next, stream + read / 8, sizeof next);
-      const int n = __builtin_popcount(candidates[step]);
-      const auto own =
-          static_cast<std::uint32_t>((next >> (read % 8)) & ((std::uint64_t{1} << n) - 1));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(mask + x + step * kStep_px),
-                          _mm256_movm_epi8(_pdep_u32(own, candidates[step])));
-      read += n;
-    }
-    x += steps * kStep_px;
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(mask + x), _mm256_movm_epi8(skin));
   }
   scalar::skin_row_bgr(top + 6 * x, bottom + 6 * x, width - x, table, mask + x);
 }
