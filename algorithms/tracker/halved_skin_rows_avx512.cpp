@@ -1,12 +1,12 @@
 // The BGR row with AVX-512 (F, BW, VL and VBMI), for x86-64 CPUs that have them (chosen at run
 // time; the AVX2 row stays for the rest). Thirty-two output pixels a step, in three ways cheaper
 // per pixel than the AVX2 row, whose BGR step spent most of its instructions on moving bytes:
-// - the right neighbour of each input byte (3 bytes on) is loaded again from memory instead of
-//   being shifted in across registers;
+// - byte permutes (vpermt2b) collect the rows' vertical means and rounding bits of each output
+//   pixel's left and right input pixels straight into colour lanes, so the horizontal means are
+//   formed only for the bytes that are used, with no shifts across registers;
 // - the exact rounding correction takes two ternary-logic operations;
-// - one byte permute (vpermt2b) per sixteen pixels collects the interleaved means into colour
-//   lanes, and a rotate by the brick index puts each pixel's table bit at bit 0 (rotation counts
-//   are taken mod 32), so the test writes a mask register that becomes the 0/255 bytes.
+// - a rotate by the brick index puts each pixel's table bit at bit 0 (rotation counts are taken
+//   mod 32), so the test writes a mask register that becomes the 0/255 bytes.
 // The table is the same brick table, read as 32-bit words (halved_skin_rows_avx2.cpp).
 #include "algorithms/tracker/halved_skin_rows.hpp"
 
@@ -22,34 +22,6 @@ namespace {
 
 constexpr int kStep_px = 32;  // output pixels per step, 192 input bytes of each row
 
-// (p + q + r + s + 2) >> 2 per byte from p, q (the two rows) and r, s (their bytes 3 on): the mean
-// of the vertical rounded-up means x and y is one too high exactly when x + y is odd and either
-// vertical pair rounded up (the identity of halved_skin_sse2.hpp's exact_mean).
-__m512i exact_means(__m512i p, __m512i q, __m512i r, __m512i s) {
-  const __m512i x = _mm512_avg_epu8(p, q), y = _mm512_avg_epu8(r, s);
-  // 0xF6 = A | (B ^ C), 0x60 = A & (B ^ C).
-  const __m512i either_rounded = _mm512_ternarylogic_epi32(_mm512_xor_si512(p, q), r, s, 0xF6);
-  const __m512i too_high =
-      _mm512_and_si512(_mm512_ternarylogic_epi32(either_rounded, x, y, 0x60), _mm512_set1_epi8(1));
-  return _mm512_sub_epi8(_mm512_avg_epu8(x, y), too_high);
-}
-
-// The means of the 64 bytes at `t` and `b` with their right neighbours loaded from memory.
-__m512i exact_means(const std::uint8_t* t, const std::uint8_t* b) {
-  return exact_means(_mm512_loadu_si512(t), _mm512_loadu_si512(b), _mm512_loadu_si512(t + 3),
-                     _mm512_loadu_si512(b + 3));
-}
-
-// The same for a step's last 64 bytes, whose right neighbours would reach 3 bytes past the step
-// and maybe past the picture: they are the bytes moved down by 3 (vpermb) instead; the 3 that
-// wrap around only feed means that no output pixel uses. A masked load (vmovdqu8) would be
-// exact too, but took a fifth of the row's time on AMD Zen 5.
-__m512i exact_means_at_end(const std::uint8_t* t, const std::uint8_t* b, __m512i down_by_3) {
-  const __m512i p = _mm512_loadu_si512(t), q = _mm512_loadu_si512(b);
-  return exact_means(p, q, _mm512_permutexvar_epi8(down_by_3, p),
-                     _mm512_permutexvar_epi8(down_by_3, q));
-}
-
 // vpermt2b control: dword lane j takes bytes first + 6j .. first + 6j + 2 of the 128 bytes of two
 // registers (byte 3 is zeroed by the mask kColourBytes).
 __m512i colour_permute(int first) {
@@ -60,6 +32,30 @@ __m512i colour_permute(int first) {
   return _mm512_load_si512(control);
 }
 constexpr __mmask64 kColourBytes = 0x7777777777777777;
+
+// The byte permutes of a step: its pixels 0-15 are bytes 0..92 of the first two of its three
+// registers per row, pixels 16-31 bytes 96..188 of the last two; each output pixel's left input
+// pixel starts at byte 6j, its right one at 6j + 3.
+struct StepPermutes {
+  __m512i low_left = colour_permute(0), low_right = colour_permute(3);
+  __m512i high_left = colour_permute(96 - 64), high_right = colour_permute(99 - 64);
+};
+
+// The colours b | g << 8 | r << 16 (exactly rounded 2x2 means) of a step's sixteen pixels from
+// the rows' vertical rounded-up means x and their rounding bits odd = top ^ bottom, in the
+// registers (v0, v1) that hold them: the mean of the left and right vertical means is one too
+// high exactly when their sum is odd and either vertical pair rounded up (the identity of
+// halved_skin_sse2.hpp's exact_mean).
+__m512i colours(__m512i x0, __m512i x1, __m512i odd0, __m512i odd1, __m512i left, __m512i right) {
+  const __m512i lx = _mm512_maskz_permutex2var_epi8(kColourBytes, x0, left, x1);
+  const __m512i rx = _mm512_maskz_permutex2var_epi8(kColourBytes, x0, right, x1);
+  const __m512i lo = _mm512_maskz_permutex2var_epi8(kColourBytes, odd0, left, odd1);
+  const __m512i ro = _mm512_maskz_permutex2var_epi8(kColourBytes, odd0, right, odd1);
+  // 0xA8 = (A | B) & C, 0x60 = A & (B ^ C).
+  const __m512i either_rounded = _mm512_ternarylogic_epi32(lo, ro, _mm512_set1_epi8(1), 0xA8);
+  const __m512i too_high = _mm512_ternarylogic_epi32(either_rounded, lx, rx, 0x60);
+  return _mm512_sub_epi8(_mm512_avg_epu8(lx, rx), too_high);
+}
 
 // brick_index of sixteen colours c0 | c1 << 8 | c2 << 16, as the AVX2 row forms it.
 __m512i brick_index(__m512i colour) {
@@ -125,22 +121,21 @@ bool available() {
 // steps without any skip the table, and the bits are deposited (pdep) back at their pixels.
 void skin_row_bgr(const std::uint8_t* top, const std::uint8_t* bottom, int width,
                   const SkinCells& table, std::uint8_t* mask) {
-  // Pixels 0-15 are mean bytes 0..92 (registers 0 and 1), pixels 16-31 bytes 96..188 (1 and 2).
-  const __m512i low_pixels = colour_permute(0), high_pixels = colour_permute(96 - 64);
-  const __m512i down_by_3 = _mm512_add_epi8(
-      _mm512_set_epi8(63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48, 47, 46, 45,
-                      44, 43, 42, 41, 40, 39, 38, 37, 36, 35, 34, 33, 32, 31, 30, 29, 28, 27, 26,
-                      25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5,
-                      4, 3, 2, 1, 0),
-      _mm512_set1_epi8(3));  // vpermb reads the index mod 64
+  const StepPermutes permutes;
   int x = 0;
   for (; x + kStep_px <= width; x += kStep_px) {
     const std::size_t at = 6 * static_cast<std::size_t>(x);
-    const __m512i m0 = exact_means(top + at, bottom + at);
-    const __m512i m1 = exact_means(top + at + 64, bottom + at + 64);
-    const __m512i m2 = exact_means_at_end(top + at + 128, bottom + at + 128, down_by_3);
-    const __m512i low = _mm512_maskz_permutex2var_epi8(kColourBytes, m0, low_pixels, m1);
-    const __m512i high = _mm512_maskz_permutex2var_epi8(kColourBytes, m1, high_pixels, m2);
+    __m512i vertical[3], odd[3];
+    for (int k = 0; k < 3; ++k) {
+      const __m512i t = _mm512_loadu_si512(top + at + 64 * k);
+      const __m512i b = _mm512_loadu_si512(bottom + at + 64 * k);
+      vertical[k] = _mm512_avg_epu8(t, b);
+      odd[k] = _mm512_xor_si512(t, b);
+    }
+    const __m512i low =
+        colours(vertical[0], vertical[1], odd[0], odd[1], permutes.low_left, permutes.low_right);
+    const __m512i high =
+        colours(vertical[1], vertical[2], odd[1], odd[2], permutes.high_left, permutes.high_right);
     std::uint32_t skin;
     if (!table.red_chroma_gate) {
       skin = skin_bits(table, brick_index(low)) |
