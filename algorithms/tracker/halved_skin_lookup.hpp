@@ -28,7 +28,8 @@ class HalvedSkinLookup {
   // scale level already (an MJPEG frame shrunk while decoding): CV_8U mask of picture_size.
   void mask_yuv(const cv::Mat& image, ImageFormat format, cv::Mat& mask) const;
 
-  // The rows this CPU runs for `format`: "avx512" (BGR), "avx2", "ssse3" (BGR), else skin_row_variant().
+  // The rows this CPU runs for `format`: "avx512" (BGR), "avx2", "ssse3" (BGR), else
+  // skin_row_variant().
   const char* row_variant(ImageFormat format) const {
     return format == ImageFormat::bgr ? bgr_row_variant_ : yuv_row_variant_;
   }
