@@ -15,6 +15,8 @@ add_executable(handgrid
   commands/train.cpp
   commands/evaluate.cpp
   commands/decode.cpp
+  commands/evaluate_recording.cpp
+  commands/track_decoding.cpp
   commands/calibrate.cpp
   commands/calibrate_check.cpp
   commands/calibrate_extrinsics.cpp

@@ -25,6 +25,7 @@ int run_calibrate_skin(const Arguments& args);
 int run_bench(const Arguments& args);
 int run_train(const Arguments& args);
 int run_evaluate(const Arguments& args);
+int run_evaluate_recording(const Arguments& args);
 int run_decode(const Arguments& args);
 int run_calibrate(const Arguments& args);
 int run_calibrate_intrinsics(const Arguments& args);

@@ -19,6 +19,8 @@ const std::vector<Subcommand>& subcommands() {
       {"train", "train the assembly-step recogniser on a labelled trajectory dataset", run_train},
       {"evaluate", "cross-validate the recogniser by subject: accuracy, confusion, plot",
        run_evaluate},
+      {"evaluate-recording", "track and decode recordings and score the steps against their truth",
+       run_evaluate_recording},
       {"decode", "decode both hands' assembly steps from track.csv with a trained model",
        run_decode},
       {"calibrate", "calibrate the cameras after mounting: intrinsics, extrinsics, check",

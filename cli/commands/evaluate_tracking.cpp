@@ -40,20 +40,6 @@ void print_accuracy(const std::string& title, const tracker::TrackingAccuracy& a
             << " (" << a.swapped_frames << " frames crossed)\n";
 }
 
-// Recording folders are the arguments that are neither options nor option values.
-void split_arguments(const CommandLine& cli, const Arguments& args, Arguments& dirs,
-                     Arguments& options) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg.rfind("--", 0) != 0 && arg != "-h") {
-      dirs.push_back(arg);
-      continue;
-    }
-    options.push_back(arg);
-    if (cli.takes_value(arg) && i + 1 < args.size()) options.push_back(args[++i]);
-  }
-}
-
 }  // namespace
 
 int run_evaluate_tracking(const Arguments& args) {
@@ -72,7 +58,7 @@ int run_evaluate_tracking(const Arguments& args) {
   add_pipeline_flags(cli);
   add_skin_model_option(cli);
   Arguments dirs, options;
-  split_arguments(cli, args, dirs, options);
+  split_recording_arguments(cli, args, dirs, options);
   if (!cli.parse(options)) return 0;
   if (dirs.empty()) throw UsageError("handgrid evaluate-tracking: give at least one DIR");
   if (cli.has("track") && dirs.size() != 1) {

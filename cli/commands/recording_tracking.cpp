@@ -94,4 +94,17 @@ void add_to_accuracy(const std::vector<formats::TruthRow>& truth,
   accumulator.end_sequence();
 }
 
+void split_recording_arguments(const CommandLine& cli, const std::vector<std::string>& args,
+                               std::vector<std::string>& dirs, std::vector<std::string>& options) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.rfind("--", 0) != 0 && arg != "-h") {
+      dirs.push_back(arg);
+      continue;
+    }
+    options.push_back(arg);
+    if (cli.takes_value(arg) && i + 1 < args.size()) options.push_back(args[++i]);
+  }
+}
+
 }  // namespace handgrid::cli

@@ -53,4 +53,9 @@ void add_to_accuracy(const std::vector<formats::TruthRow>& truth,
                      const std::vector<formats::TrackRow>& track,
                      tracker::TrackingAccuracyAccumulator& accumulator);
 
+// For the commands that take any number of recording folders: the folders are the arguments
+// that are neither options nor option values; the rest go to `options` for cli.parse().
+void split_recording_arguments(const CommandLine& cli, const std::vector<std::string>& args,
+                               std::vector<std::string>& dirs, std::vector<std::string>& options);
+
 }  // namespace handgrid::cli

@@ -14,3 +14,14 @@ target_compile_definitions(handgrid_programs_tests PRIVATE
   HANDGRID_TEST_SIMULATOR="${HANDGRID_TEST_SIMULATOR}")
 # The programs under test must be built before the tests run.
 add_dependencies(handgrid_programs_tests handgrid handgridd)
+
+handgrid_add_test(handgrid_evaluate_recording_tests SOURCES evaluate_recording_test.cpp
+                  LIBS handgrid_formats handgrid_test_program_run
+                  PROPERTIES FIXTURES_REQUIRED programs_recording)
+target_compile_definitions(handgrid_evaluate_recording_tests PRIVATE
+  HANDGRID_PROGRAMS_RECORDING="${HANDGRID_PROGRAMS_RECORDING}")
+# The tool and the default model it decodes with must be built before the tests run.
+add_dependencies(handgrid_evaluate_recording_tests handgrid)
+if(TARGET handgrid_default_model)
+  add_dependencies(handgrid_evaluate_recording_tests handgrid_default_model)
+endif()
