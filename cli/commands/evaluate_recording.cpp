@@ -183,7 +183,9 @@ int run_evaluate_recording(const Arguments& args) {
                   "--actions, for a single one), decodes both hands' assembly steps from its\n"
                   "positions with a trained model, and scores them against the recording's\n"
                   "truth.csv as handgrid evaluate does: per hand general-movement and strict\n"
-                  "accuracy, per recording and over all, and the confusion matrices.");
+                  "accuracy, per recording and over all, and the confusion matrices. With\n"
+                  "--from-truth it decodes the true positions instead, which tells the\n"
+                  "tracker's share of the error from the recogniser's.");
   cli.option("model", "FILE", "model file (handgrid-model/1) from handgrid train",
              default_model_file().string())
       .option("zones", "FILE",
