@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace handgrid::formats {
 
@@ -23,7 +24,8 @@ constexpr std::string_view kHandExpected = "{initial: ..., transitions: ..., act
 constexpr std::string_view kFeaturesExpected =
     "{fps, smoothing_half_width, max_bridged_gap, left_zones, right_zones}";
 constexpr std::string_view kStateExpected =
-    "{stay, next, skip, [leave,] mean: [...], variance: [...]}";
+    "{stay, next, skip, [leave,] mean: [...], variance: [...], [mixture: [...]]}";
+constexpr std::string_view kComponentExpected = "{weight, mean: [...], variance: [...]}";
 
 void emit_vector(YAML::Emitter& out, const Eigen::VectorXd& v) {
   out << YAML::Flow << YAML::BeginSeq;
@@ -100,6 +102,19 @@ void emit_hand(YAML::Emitter& out, const CompositeHmm& hmm) {
       emit_vector(out, s.mean);
       out << YAML::Key << "variance" << YAML::Value;
       emit_vector(out, s.variance);
+      // Only mixture states have it; mean and variance above are then the mixture's moments.
+      if (!s.mixture.empty()) {
+        out << YAML::Key << "mixture" << YAML::Value << YAML::BeginSeq;
+        for (const recognition::GaussianComponent& c : s.mixture) {
+          out << YAML::BeginMap << YAML::Key << "weight" << YAML::Value << c.weight;
+          out << YAML::Key << "mean" << YAML::Value;
+          emit_vector(out, c.mean);
+          out << YAML::Key << "variance" << YAML::Value;
+          emit_vector(out, c.variance);
+          out << YAML::EndMap;
+        }
+        out << YAML::EndSeq;
+      }
       out << YAML::EndMap;
     }
     out << YAML::EndSeq << YAML::EndMap;
@@ -127,6 +142,29 @@ Eigen::VectorXd vector_of(const YamlMap& map, const std::string& key, int size) 
 void check_probability(const YamlMap& map, const YAML::Node& node, double p,
                        const std::string& what) {
   if (p < 0 || p > 1) map.fail(node, what + " is not a probability (expected 0 <= p <= 1)");
+}
+
+// A state's mixture: two components or more, positive weights summing to 1.
+std::vector<recognition::GaussianComponent> mixture_of(const YamlMap& state, int d) {
+  const YAML::Node list = state.required("mixture", kComponentExpected);
+  if (!list.IsSequence() || list.size() < 2) {
+    state.fail(list, "mixture is not a list of two components or more (leave it out for one)");
+  }
+  std::vector<recognition::GaussianComponent> components;
+  double weights = 0.0;
+  for (const YAML::Node& cn : list) {
+    const YamlMap cm(cn, state.file(), "mixture component", kComponentExpected);
+    recognition::GaussianComponent c;
+    c.weight = number(cm, "weight", "a probability");
+    if (!(c.weight > 0 && c.weight <= 1)) cm.fail(cn, "weight is not in (0, 1]");
+    c.mean = vector_of(cm, "mean", d);
+    c.variance = vector_of(cm, "variance", d);
+    if ((c.variance.array() <= 0).any()) cm.fail(cn, "variance has a value <= 0");
+    weights += c.weight;
+    components.push_back(std::move(c));
+  }
+  if (std::abs(weights - 1.0) > 1e-6) state.fail(list, "the mixture weights do not sum to 1");
+  return components;
 }
 
 std::vector<std::string> zone_names(const YamlMap& features, const std::string& key) {
@@ -243,6 +281,8 @@ CompositeHmm parse_hand(const YamlMap& hand, const recognition::HandGrammar& gra
       s.mean = vector_of(sm, "mean", d);
       s.variance = vector_of(sm, "variance", d);
       if ((s.variance.array() <= 0).any()) sm.fail(sn, "variance has a value <= 0");
+      // Files written before mixtures existed have one Gaussian per state, as they meant.
+      if (sm.has("mixture")) s.mixture = mixture_of(sm, d);
       ah.hmm.states.push_back(std::move(s));
     }
     m.actions.push_back(std::move(ah));

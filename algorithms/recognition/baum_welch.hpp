@@ -1,6 +1,7 @@
 // Training of one action's left-to-right HMM from its labelled segments: segmental
-// initialisation (each segment cut evenly among the states), then Baum-Welch in log space with a
-// variance floor, until the log likelihood per frame stops improving.
+// initialisation (each segment cut evenly among the states, and optionally each state's frames
+// clustered by k-means into mixture components), then Baum-Welch in log space with a variance
+// floor, until the log likelihood per frame stops improving.
 #pragma once
 
 #include "algorithms/core/action.hpp"
@@ -36,6 +37,11 @@ struct HmmTrainingOptions {
   // whole chain. Composite training sets it for the actions in early_exit_actions.
   bool early_exit = false;
   std::vector<Action> early_exit_actions;
+  // Beyond the paper (issue 5): Gaussian components per state (1: one Gaussian, the paper's
+  // model). Composite training gives this many to the actions in mixture_actions (all of them
+  // when it is empty) and one to the others.
+  int mixtures = 1;
+  std::vector<Action> mixture_actions;
 };
 
 // States for an action HMM whose segments have these lengths (frames), by the duration floor.

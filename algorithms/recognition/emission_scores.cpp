@@ -12,9 +12,12 @@ namespace handgrid::recognition {
 
 namespace {
 
-double log_normaliser(const GaussianState& s) {
-  return -0.5 * (s.variance.array().log().sum() +
-                 static_cast<double>(s.mean.size()) * std::log(2.0 * std::numbers::pi));
+// Of component c of a state, with its log weight (0 for a single Gaussian).
+double log_normaliser(const GaussianState& s, int c) {
+  const Eigen::VectorXd& variance = s.component_variance(c);
+  return std::log(s.component_weight(c)) -
+         0.5 * (variance.array().log().sum() +
+                static_cast<double>(variance.size()) * std::log(2.0 * std::numbers::pi));
 }
 
 // A feature far outside anything trained on is clamped so that its square stays within int64.
@@ -31,19 +34,30 @@ std::int64_t quantise(double v) {
 FloatEmissionScores::FloatEmissionScores(const CompositeHmm& model) {
   for (const ActionHmm& a : model.actions) {
     for (const GaussianState& s : a.hmm.states) {
-      mean_.push_back(s.mean);
-      half_inverse_variance_.push_back((0.5 / s.variance.array()).matrix());
-      log_normaliser_.push_back(log_normaliser(s));
+      first_row_.push_back(mean_.size());
+      for (int c = 0; c < s.components(); ++c) {
+        mean_.push_back(s.component_mean(c));
+        half_inverse_variance_.push_back((0.5 / s.component_variance(c).array()).matrix());
+        log_normaliser_.push_back(log_normaliser(s, c));
+      }
     }
   }
+  first_row_.push_back(mean_.size());
 }
 
 void FloatEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   std::vector<double>& out) const {
-  out.resize(mean_.size());
-  for (std::size_t i = 0; i < mean_.size(); ++i) {
-    out[i] = log_normaliser_[i] -
-             ((x - mean_[i]).array().square() * half_inverse_variance_[i].array()).sum();
+  const auto row_score = [&](std::size_t r) {
+    return log_normaliser_[r] -
+           ((x - mean_[r]).array().square() * half_inverse_variance_[r].array()).sum();
+  };
+  out.resize(first_row_.size() - 1);
+  for (std::size_t i = 0; i + 1 < first_row_.size(); ++i) {
+    double score = row_score(first_row_[i]);
+    for (std::size_t r = first_row_[i] + 1; r < first_row_[i + 1]; ++r) {
+      score = log_sum_exp(score, row_score(r));
+    }
+    out[i] = score;
   }
 }
 
@@ -54,13 +68,24 @@ FixedEmissionScores::FixedEmissionScores(const CompositeHmm& model) {
   }
   for (const ActionHmm& a : model.actions) {
     for (const GaussianState& s : a.hmm.states) {
-      for (int k = 0; k < dimension_; ++k) {
-        mean_.push_back(static_cast<std::int32_t>(quantise(s.mean[k])));
-        weight_.push_back(static_cast<std::int64_t>(
-            std::llround(0.5 / s.variance[k] * (1 << kWeightFractionBits))));
+      first_row_.push_back(static_cast<int>(log_normaliser_.size()));
+      for (int c = 0; c < s.components(); ++c) {
+        for (int k = 0; k < dimension_; ++k) {
+          mean_.push_back(static_cast<std::int32_t>(quantise(s.component_mean(c)[k])));
+          weight_.push_back(static_cast<std::int64_t>(
+              std::llround(0.5 / s.component_variance(c)[k] * (1 << kWeightFractionBits))));
+        }
+        log_normaliser_.push_back(ScoreTraits<std::int32_t>::from_nats(log_normaliser(s, c)));
+        state_of_row_.push_back(static_cast<int>(first_row_.size()) - 1);
       }
-      log_normaliser_.push_back(ScoreTraits<std::int32_t>::from_nats(log_normaliser(s)));
     }
+  }
+  first_row_.push_back(static_cast<int>(log_normaliser_.size()));
+  for (int index = 0;; ++index) {
+    const double gap_nats = index * kCorrectionStepUnits / kFixedUnitsPerNat;
+    const long correction = std::lround(std::log1p(std::exp(-gap_nats)) * kFixedUnitsPerNat);
+    if (correction == 0) break;
+    log_sum_correction_.push_back(static_cast<std::int16_t>(correction));
   }
   if (std::all_of(weight_.begin(), weight_.end(), [](std::int64_t w) {
         return w >= 0 && w <= std::numeric_limits<std::uint32_t>::max();
@@ -76,14 +101,14 @@ void FixedEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
   constexpr int kShift = 2 * kFeatureFractionBits + kWeightFractionBits - 10;
   std::int32_t xq[kMaxFixedDimension];
   for (int k = 0; k < dimension_; ++k) xq[k] = static_cast<std::int32_t>(quantise(x[k]));
-  const int states = static_cast<int>(log_normaliser_.size());
+  const int rows = static_cast<int>(log_normaliser_.size());
   // The quadratic forms are formed in blocks on the stack: this runs every frame and allocates
   // nothing once `out` is sized.
-  out.resize(static_cast<std::size_t>(states));
+  out.resize(first_row_.size() - 1);
   constexpr int kBlock = 64;
   std::int64_t quadratic[kBlock];
-  for (int first = 0; first < states; first += kBlock) {
-    const int count = std::min(kBlock, states - first);
+  for (int first = 0; first < rows; first += kBlock) {
+    const int count = std::min(kBlock, rows - first);
     const std::size_t offset = static_cast<std::size_t>(first) * dimension_;
     if (!narrow_weight_.empty()) {
       quadratic_forms(xq, &mean_[offset], &narrow_weight_[offset], dimension_, count, quadratic);
@@ -91,11 +116,23 @@ void FixedEmissionScores::compute(const Eigen::Ref<const Eigen::VectorXd>& x,
       portable::quadratic_forms(xq, &mean_[offset], &weight_[offset], dimension_, count, quadratic);
     }
     for (int j = 0; j < count; ++j) {
-      const std::int64_t score = log_normaliser_[first + j] - (quadratic[j] >> kShift);
-      out[first + j] = static_cast<std::int32_t>(
+      const int row = first + j;
+      const std::int64_t score = log_normaliser_[row] - (quadratic[j] >> kShift);
+      const auto clamped = static_cast<std::int32_t>(
           std::max<std::int64_t>(score, ScoreTraits<std::int32_t>::minus_infinity()));
+      const int state = state_of_row_[row];
+      // A state's later components add to its first one's score.
+      out[state] = row == first_row_[state] ? clamped : log_sum(out[state], clamped);
     }
   }
+}
+
+std::int32_t FixedEmissionScores::log_sum(std::int32_t a, std::int32_t b) const {
+  const std::int32_t top = std::max(a, b);
+  const std::int64_t gap = std::int64_t{top} - std::min(a, b);
+  const std::int64_t index = (gap + kCorrectionStepUnits / 2) / kCorrectionStepUnits;
+  if (index >= static_cast<std::int64_t>(log_sum_correction_.size())) return top;
+  return top + log_sum_correction_[static_cast<std::size_t>(index)];
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace handgrid::recognition {
 
@@ -32,12 +33,45 @@ int LeftRightHmm::minimum_length() const {
   return (size() + 1) / 2;
 }
 
-double LeftRightHmm::log_emission(int i, const Eigen::VectorXd& x) const {
-  const GaussianState& s = states[i];
-  const double quadratic = ((x - s.mean).array().square() / s.variance.array()).sum();
-  const double log_det = s.variance.array().log().sum();
+double log_gaussian(const Eigen::VectorXd& mean, const Eigen::VectorXd& variance,
+                    const Eigen::VectorXd& x) {
+  const double quadratic = ((x - mean).array().square() / variance.array()).sum();
+  const double log_det = variance.array().log().sum();
   return -0.5 *
          (quadratic + log_det + static_cast<double>(x.size()) * std::log(2.0 * std::numbers::pi));
+}
+
+void set_mixture(GaussianState& state, std::vector<GaussianComponent> components) {
+  if (components.size() == 1) {
+    state.mean = std::move(components[0].mean);
+    state.variance = std::move(components[0].variance);
+    state.mixture.clear();
+    return;
+  }
+  const Eigen::Index d = components.front().mean.size();
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(d), second_moment = Eigen::VectorXd::Zero(d);
+  for (const GaussianComponent& c : components) {
+    mean += c.weight * c.mean;
+    second_moment += c.weight * (c.variance.array() + c.mean.array().square()).matrix();
+  }
+  state.mean = mean;
+  state.variance = second_moment - mean.array().square().matrix();
+  state.mixture = std::move(components);
+}
+
+double LeftRightHmm::log_component_emission(int i, int c, const Eigen::VectorXd& x) const {
+  const GaussianState& s = states[i];
+  return log_gaussian(s.component_mean(c), s.component_variance(c), x);
+}
+
+double LeftRightHmm::log_emission(int i, const Eigen::VectorXd& x) const {
+  const GaussianState& s = states[i];
+  if (s.mixture.empty()) return log_gaussian(s.mean, s.variance, x);
+  double total = kMinusInf;
+  for (const GaussianComponent& c : s.mixture) {
+    total = log_sum_exp(total, safe_log(c.weight) + log_gaussian(c.mean, c.variance, x));
+  }
+  return total;
 }
 
 double LeftRightHmm::log_likelihood(const Eigen::MatrixXd& observations) const {

@@ -108,6 +108,11 @@ CompositeHmm train_composite_hmm(const HandGrammar& grammar,
     unit_options.early_exit =
         std::find(options.early_exit_actions.begin(), options.early_exit_actions.end(),
                   grammar.actions[a]) != options.early_exit_actions.end();
+    const bool mixture_action =
+        options.mixture_actions.empty() ||
+        std::find(options.mixture_actions.begin(), options.mixture_actions.end(),
+                  grammar.actions[a]) != options.mixture_actions.end();
+    if (!mixture_action) unit_options.mixtures = 1;
     ActionHmm model_of_unit{grammar.actions[a], train_left_right_hmm(data, unit_options), {}};
     if (units[u].after >= 0) model_of_unit.after = grammar.actions[units[u].after];
     model.actions.push_back(std::move(model_of_unit));

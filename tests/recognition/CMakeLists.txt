@@ -5,6 +5,7 @@ handgrid_add_test(handgrid_recognition_tests
     features_test.cpp
     grammar_and_log_test.cpp
     hmm_algorithms_test.cpp
+    mixture_test.cpp
     model_file_test.cpp
     recognition_test_models.cpp
     simulated_decoding_test.cpp

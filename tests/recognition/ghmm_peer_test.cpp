@@ -16,9 +16,12 @@
 #include <ghmm/sviterbi.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -26,8 +29,9 @@ using namespace handgrid;
 using namespace handgrid::recognition;
 
 // Three actions of two or three states in `dim` dimensions, means spread apart, variances
-// varying per dimension, every move of the grammar possible.
-CompositeHmm peer_model(int dim) {
+// varying per dimension, every move of the grammar possible; with `components` > 1 every state
+// a mixture of that many diagonal Gaussians of uneven weights.
+CompositeHmm peer_model(int dim, int components = 1) {
   CompositeHmm m;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> spread(-3.0, 3.0), var(0.3, 2.0), leave(0.1, 0.4);
@@ -37,12 +41,19 @@ CompositeHmm peer_model(int dim) {
     ActionHmm ah{actions[a], {}, {}};
     for (int i = 0; i < sizes[a]; ++i) {
       GaussianState s;
-      s.mean = Eigen::VectorXd(dim);
-      s.variance = Eigen::VectorXd(dim);
-      for (int k = 0; k < dim; ++k) {
-        s.mean[k] = spread(rng);
-        s.variance[k] = var(rng);
+      std::vector<GaussianComponent> mixture;
+      double weights = 0.0;
+      for (int c = 0; c < components; ++c) {
+        GaussianComponent g{1.0 + c, Eigen::VectorXd(dim), Eigen::VectorXd(dim)};
+        for (int k = 0; k < dim; ++k) {
+          g.mean[k] = spread(rng);
+          g.variance[k] = var(rng);
+        }
+        weights += g.weight;
+        mixture.push_back(g);
       }
+      for (GaussianComponent& g : mixture) g.weight /= weights;
+      set_mixture(s, std::move(mixture));
       const double out = leave(rng);
       s.stay = 1.0 - out;
       const bool last = i + 1 == sizes[a];
@@ -99,6 +110,9 @@ void build_ghmm(const CompositeHmm& m, GhmmModel& out) {
   ASSERT_NE(g, nullptr);
   out.model = g;
   g->M = 1;
+  for (const ActionHmm& action : m.actions) {
+    for (const GaussianState& state : action.hmm.states) g->M = std::max(g->M, state.components());
+  }
   g->dim = dim;
   g->cos = 1;
   g->prior = -1;
@@ -108,11 +122,13 @@ void build_ghmm(const CompositeHmm& m, GhmmModel& out) {
       ins += a(r, s) > 0;
       outs += a(s, r) > 0;
     }
+    const int act = t.action_of[s];
+    const GaussianState& gs = m.actions[act].hmm.states[s - t.first_state[act]];
+    const int components = gs.components();
     ghmm_cstate* st = &g->s[s];
-    ASSERT_EQ(ghmm_cstate_alloc(st, 1, ins, outs, 1), 0);
+    ASSERT_EQ(ghmm_cstate_alloc(st, components, ins, outs, 1), 0);
     st->in_states = ins;
     st->out_states = outs;
-    const int act = t.action_of[s];
     st->pi = s == t.first_state[act] ? m.initial[act] : 0.0;
     int k = 0;
     for (int r = 0; r < n; ++r) {
@@ -128,29 +144,32 @@ void build_ghmm(const CompositeHmm& m, GhmmModel& out) {
         st->in_a[0][k++] = a(r, s);
       }
     }
-    st->M = 1;  // ghmm_cstate_alloc leaves the per-state component count at 0
-    st->c[0] = 1.0;
-    const GaussianState& gs = m.actions[act].hmm.states[s - t.first_state[act]];
-    ghmm_c_emission* e = &st->e[0];
-    if (!multivariate) {
-      e->type = normal;
-      e->dimension = 1;
-      e->mean.val = gs.mean[0];
-      e->variance.val = gs.variance[0];
-    } else {
+    st->M = components;  // ghmm_cstate_alloc leaves the per-state component count at 0
+    for (int c = 0; c < components; ++c) {
+      st->c[c] = gs.component_weight(c);
+      const Eigen::VectorXd& mean = gs.component_mean(c);
+      const Eigen::VectorXd& variance = gs.component_variance(c);
+      ghmm_c_emission* e = &st->e[c];
+      if (!multivariate) {
+        e->type = normal;
+        e->dimension = 1;
+        e->mean.val = mean[0];
+        e->variance.val = variance[0];
+        continue;
+      }
       e->type = multinormal;
       ASSERT_EQ(ghmm_c_emission_alloc(e, dim), 0);
       e->dimension = dim;
       double det = 1.0;
       for (int i = 0; i < dim; ++i) {
-        e->mean.vec[i] = gs.mean[i];
+        e->mean.vec[i] = mean[i];
         for (int j = 0; j < dim; ++j) {
           const bool diag = i == j;
-          e->variance.mat[i * dim + j] = diag ? gs.variance[i] : 0.0;
-          e->sigmainv[i * dim + j] = diag ? 1.0 / gs.variance[i] : 0.0;
-          e->sigmacd[i * dim + j] = diag ? std::sqrt(gs.variance[i]) : 0.0;
+          e->variance.mat[i * dim + j] = diag ? variance[i] : 0.0;
+          e->sigmainv[i * dim + j] = diag ? 1.0 / variance[i] : 0.0;
+          e->sigmacd[i * dim + j] = diag ? std::sqrt(variance[i]) : 0.0;
         }
-        det *= gs.variance[i];
+        det *= variance[i];
       }
       e->det = det;
     }
@@ -178,17 +197,24 @@ std::vector<Eigen::VectorXd> sample(const CompositeHmm& m, int frames, std::uint
   for (int f = 0; f < frames; ++f) {
     const int act = t.action_of[s];
     const GaussianState& gs = m.actions[act].hmm.states[s - t.first_state[act]];
-    Eigen::VectorXd o(gs.mean.size());
-    for (Eigen::Index k = 0; k < o.size(); ++k)
-      o[k] = gs.mean[k] + std::sqrt(gs.variance[k]) * z(rng);
+    int c = 0;
+    if (gs.components() > 1) {
+      Eigen::VectorXd weights(gs.components());
+      for (int k = 0; k < gs.components(); ++k) weights[k] = gs.component_weight(k);
+      c = draw(weights);
+    }
+    const Eigen::VectorXd& mean = gs.component_mean(c);
+    const Eigen::VectorXd& variance = gs.component_variance(c);
+    Eigen::VectorXd o(mean.size());
+    for (Eigen::Index k = 0; k < o.size(); ++k) o[k] = mean[k] + std::sqrt(variance[k]) * z(rng);
     x.push_back(o);
     s = draw(a.row(s).transpose());
   }
   return x;
 }
 
-void compare_with_ghmm(int dim, int frames, std::uint64_t seed) {
-  const CompositeHmm m = peer_model(dim);
+void compare_with_ghmm(int dim, int frames, std::uint64_t seed, int components = 1) {
+  const CompositeHmm m = peer_model(dim, components);
   GhmmModel g;
   build_ghmm(m, g);
   ASSERT_NE(g.model, nullptr);
@@ -221,5 +247,11 @@ TEST(GhmmPeer, UnivariateForwardAndViterbi) { compare_with_ghmm(1, 300, 1); }
 TEST(GhmmPeer, MultivariateDiagonalForwardAndViterbi) { compare_with_ghmm(4, 400, 2); }
 
 TEST(GhmmPeer, LongSequenceStaysAccurate) { compare_with_ghmm(3, 3000, 3); }
+
+TEST(GhmmPeer, UnivariateMixtureForwardAndViterbi) { compare_with_ghmm(1, 300, 4, 3); }
+
+TEST(GhmmPeer, MultivariateDiagonalMixtureForwardAndViterbi) { compare_with_ghmm(4, 400, 5, 2); }
+
+TEST(GhmmPeer, LongMixtureSequenceStaysAccurate) { compare_with_ghmm(3, 3000, 6, 3); }
 
 }  // namespace

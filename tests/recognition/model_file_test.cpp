@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 namespace {
 
@@ -132,6 +134,68 @@ TEST(ModelFile, EarlyExitReadsBackAndMustSumToOne) {
     FAIL() << "expected a FormatError";
   } catch (const formats::FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("stay + next + skip + leave is not 1"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The left hand's idle, its first state, as a mixture of two components: one at the state's
+// zero mean, one at 2 in every dimension with variance 0.5.
+std::string mixture_model_text(const std::string& first_weight, const std::string& second_weight) {
+  std::string text = small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}");
+  const std::string ones = "[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";
+  const std::string halves =
+      "[.5, .5, .5, .5, .5, .5, .5, .5, .5, .5, .5, .5, .5, .5, .5, .5, "
+      ".5, .5, .5, .5, .5, .5]";
+  const std::string twos = "[2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2]";
+  const std::string zeros = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
+  const std::string end = "variance: " + ones + "}";
+  text.replace(text.find(end, text.find("hands:")), end.size(),
+               "variance: " + ones + ", mixture: [{weight: " + first_weight + ", mean: " + zeros +
+                   ", variance: " + ones + "}, {weight: " + second_weight + ", mean: " + twos +
+                   ", variance: " + halves + "}]}");
+  return text;
+}
+
+TEST(ModelFile, OlderModelsHaveOneGaussianPerState) {
+  const RecognitionModel m = formats::read_model(write_text(
+      "no-mixture.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  for (const CompositeHmm* hand : {&m.left, &m.right}) {
+    for (const auto& a : hand->actions) EXPECT_TRUE(a.hmm.states[0].mixture.empty());
+  }
+  const auto path = std::filesystem::path(::testing::TempDir()) / "no-mixture-out.model.yaml";
+  formats::write_model(path, m);
+  std::ifstream written(path);
+  const std::string text((std::istreambuf_iterator<char>(written)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("mixture"), std::string::npos);
+}
+
+TEST(ModelFile, MixtureReadsBackAndItsWeightsMustSumToOne) {
+  const RecognitionModel in =
+      formats::read_model(write_text("mixture.model.yaml", mixture_model_text("0.25", "0.75")));
+  const GaussianState& state = in.left.actions[0].hmm.states[0];
+  ASSERT_EQ(state.components(), 2);
+  EXPECT_DOUBLE_EQ(state.mixture[0].weight, 0.25);
+  EXPECT_DOUBLE_EQ(state.mixture[1].mean[21], 2.0);
+  EXPECT_DOUBLE_EQ(state.mixture[1].variance[0], 0.5);
+  EXPECT_TRUE(in.left.actions[1].hmm.states[0].mixture.empty());
+  const auto path = std::filesystem::path(::testing::TempDir()) / "mixture-round-trip.model.yaml";
+  formats::write_model(path, in);
+  const RecognitionModel out = formats::read_model(path);
+  const GaussianState& back = out.left.actions[0].hmm.states[0];
+  ASSERT_EQ(back.components(), 2);
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_DOUBLE_EQ(back.mixture[c].weight, state.mixture[c].weight);
+    EXPECT_EQ(back.mixture[c].mean, state.mixture[c].mean);
+    EXPECT_EQ(back.mixture[c].variance, state.mixture[c].variance);
+  }
+  EXPECT_EQ(back.mean, state.mean);
+  EXPECT_TRUE(out.left.actions[1].hmm.states[0].mixture.empty());
+  try {
+    formats::read_model(write_text("mixture-bad.model.yaml", mixture_model_text("0.25", "0.7")));
+    FAIL() << "expected a FormatError";
+  } catch (const formats::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("the mixture weights do not sum to 1"), std::string::npos)
         << e.what();
   }
 }

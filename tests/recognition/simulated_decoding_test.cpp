@@ -73,6 +73,12 @@ class SimulatedDecoding : public ::testing::Test {
     with_dwell.zone_rise = true;
     dwell_model_ = new RecognitionModel(train_recognition_model(
         test_models::tower_grammar(), with_dwell, layout_zones(), train, {}));
+    HmmTrainingOptions with_mixtures;
+    with_mixtures.mixtures = 3;
+    with_mixtures.mixture_actions = {Action::idle, Action::assemble};
+    mixture_model_ = new RecognitionModel(
+        train_recognition_model(test_models::tower_grammar(), default_feature_definition(),
+                                layout_zones(), train, with_mixtures));
     FeatureDefinition both_hands = default_feature_definition();
     both_hands.other_hand = true;
     both_hands_model_ = new RecognitionModel(train_recognition_model(
@@ -87,6 +93,7 @@ class SimulatedDecoding : public ::testing::Test {
     delete exit_model_;
     delete dwell_model_;
     delete both_hands_model_;
+    delete mixture_model_;
     delete test_;
   }
 
@@ -126,6 +133,7 @@ class SimulatedDecoding : public ::testing::Test {
   static RecognitionModel* exit_model_;
   static RecognitionModel* dwell_model_;
   static RecognitionModel* both_hands_model_;
+  static RecognitionModel* mixture_model_;
   static std::vector<LabelledSequence>* test_;
 };
 
@@ -135,6 +143,7 @@ RecognitionModel* SimulatedDecoding::floor_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::exit_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::dwell_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::both_hands_model_ = nullptr;
+RecognitionModel* SimulatedDecoding::mixture_model_ = nullptr;
 std::vector<LabelledSequence>* SimulatedDecoding::test_ = nullptr;
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnline) {
@@ -169,18 +178,45 @@ TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineSeeingTheOtherHan
   EXPECT_GE(online_agreement(both_hands_model_), 0.999);
 }
 
-TEST_F(SimulatedDecoding, FixedPointOfflineAgreesWithFloatOffline) {
+// Mixture states in idle and assemble only; the other actions keep one Gaussian per state.
+bool has_mixtures(const CompositeHmm& hand, Action action) {
+  for (const ActionHmm& a : hand.actions) {
+    if (a.action != action) continue;
+    for (const GaussianState& s : a.hmm.states) {
+      if (!s.mixture.empty()) return true;
+    }
+  }
+  return false;
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithMixtures) {
+  ASSERT_TRUE(has_mixtures(mixture_model_->left, Action::idle));
+  ASSERT_TRUE(has_mixtures(mixture_model_->right, Action::assemble));
+  ASSERT_FALSE(has_mixtures(mixture_model_->right, Action::reach_cube));
+  EXPECT_GE(online_agreement(mixture_model_), 0.999);
+}
+
+double offline_agreement(const RecognitionModel& model,
+                         const std::vector<LabelledSequence>& sequences) {
   long long frames = 0, agree = 0;
-  for (const auto& s : *test_) {
+  for (const auto& s : sequences) {
     const auto fixed =
-        decode_sequence(*model_, layout_zones(), s.left_m, s.right_m, Arithmetic::fixed_point);
-    const auto reference = decode_sequence(*model_, layout_zones(), s.left_m, s.right_m);
+        decode_sequence(model, layout_zones(), s.left_m, s.right_m, Arithmetic::fixed_point);
+    const auto reference = decode_sequence(model, layout_zones(), s.left_m, s.right_m);
     for (std::size_t t = 0; t < s.left_m.size(); ++t) {
       frames += 2;
       agree += (fixed.left[t] == reference.left[t]) + (fixed.right[t] == reference.right[t]);
     }
   }
-  EXPECT_GE(static_cast<double>(agree) / static_cast<double>(frames), 0.999);
+  return static_cast<double>(agree) / static_cast<double>(frames);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOfflineAgreesWithFloatOffline) {
+  EXPECT_GE(offline_agreement(*model_, *test_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOfflineAgreesWithFloatOfflineWithMixtures) {
+  EXPECT_GE(offline_agreement(*mixture_model_, *test_), 0.999);
 }
 
 TEST_F(SimulatedDecoding, OnlineLatencyIsWithinThreeTenthsOfASecond) {
