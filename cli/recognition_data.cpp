@@ -31,18 +31,20 @@ std::filesystem::path default_model_file() { return share_dir() / "tower-task.mo
 
 namespace {
 
-// "none", or action names separated by commas, e.g. "idle,assemble".
-std::vector<Action> early_exit_actions_from(const std::string& list) {
+// Action names separated by commas, e.g. "idle,assemble", for the option --`option`; `keyword`
+// (none, all) stands for the empty list.
+std::vector<Action> actions_from(const std::string& option, const std::string& keyword,
+                                 const std::string& list) {
   std::vector<Action> actions;
-  if (list == "none") return actions;
+  if (list == keyword) return actions;
   std::size_t begin = 0;
   while (begin <= list.size()) {
     const std::size_t end = std::min(list.find(',', begin), list.size());
     const std::string name = list.substr(begin, end - begin);
     const std::optional<Action> action = parse_action(name);
     if (!action) {
-      throw UsageError("--early-exit: '" + name +
-                       "' is not an action (idle, reach_cube, ..., assemble), or give none");
+      throw UsageError("--" + option + ": '" + name +
+                       "' is not an action (idle, reach_cube, ..., assemble), or give " + keyword);
     }
     actions.push_back(*action);
     begin = end + 1;
@@ -68,6 +70,14 @@ void add_training_options(CommandLine& cli) {
               "comma-separated actions whose HMM states may each leave the action directly "
               "(none: off)",
               "none")
+      .option("mixtures", "K",
+              "Gaussian components per HMM state (1: one Gaussian, as the paper; mixtures are "
+              "initialised by k-means and trained by Baum-Welch)",
+              "1")
+      .option("mixture-actions", "ACTIONS",
+              "comma-separated actions whose states get --mixtures components, the others one "
+              "(all: every action)",
+              "all")
       .flag("no-zone-dwell",
             "leave out the per-zone seconds since the palm entered it (the paper's features)")
       .option("zone-dwell-cap", "S", "most seconds the zone-dwell features count", "10")
@@ -90,7 +100,9 @@ recognition::HmmTrainingOptions training_options_from(const CommandLine& cli) {
   options.context_min_segments = static_cast<int>(cli.get_int("context-min", 0, 1000000));
   options.duration_floor = cli.get_double("duration-floor", 0.0, 1.0);
   options.max_states = static_cast<int>(cli.get_int("max-states", 2, 200));
-  options.early_exit_actions = early_exit_actions_from(cli.get("early-exit"));
+  options.early_exit_actions = actions_from("early-exit", "none", cli.get("early-exit"));
+  options.mixtures = static_cast<int>(cli.get_int("mixtures", 1, 8));
+  options.mixture_actions = actions_from("mixture-actions", "all", cli.get("mixture-actions"));
   return options;
 }
 
