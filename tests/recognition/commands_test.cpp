@@ -168,6 +168,44 @@ TEST_F(RecognitionCommands, TrainRefusesAnUnknownEarlyExitAction) {
   EXPECT_NE(r.output.find("'hovering' is not an action"), std::string::npos) << r.output;
 }
 
+TEST_F(RecognitionCommands, TrainWithMixturesGivesOnlyThoseActionsMixturesThatDecode) {
+  const fs::path f = scratch() / "mixture.model.yaml";
+  const ProgramRun r =
+      run_program(tool() + " train " + dataset().string() + " --out " + f.string() + " --grammar " +
+                  HANDGRID_SOURCE_DIR + "/models/tower-task.grammar.yaml" +
+                  " --mixtures 2 --mixture-actions idle,assemble");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = handgrid::formats::read_model(f);
+  for (const auto* hand : {&m.left, &m.right}) {
+    for (const auto& a : hand->actions) {
+      int mixture_states = 0;
+      for (const auto& s : a.hmm.states) mixture_states += s.components() == 2;
+      if (a.action == handgrid::Action::idle || a.action == handgrid::Action::assemble) {
+        EXPECT_GT(mixture_states, 0) << handgrid::action_name(a.action);
+      } else {
+        EXPECT_EQ(mixture_states, 0) << handgrid::action_name(a.action);
+      }
+    }
+  }
+  const auto ds = handgrid::formats::TrajectoryDataset::open(dataset());
+  const fs::path input = ds.files().front();
+  const fs::path out = scratch() / "mixture-actions.csv";
+  const ProgramRun decoded = run_program(tool() + " decode --model " + f.string() + " --zones " +
+                                         (dataset() / "dataset.yaml").string() + " --input " +
+                                         input.string() + " --out " + out.string() + " --online");
+  ASSERT_EQ(decoded.exit_code, 0) << decoded.output;
+  EXPECT_EQ(handgrid::formats::read_actions(out).size(), ds.read(input).samples.size());
+}
+
+TEST_F(RecognitionCommands, TrainRefusesAnUnknownMixtureAction) {
+  const ProgramRun r = run_program(tool() + " train " + dataset().string() + " --out " +
+                                   (scratch() / "unused.model.yaml").string() +
+                                   " --mixtures 2 --mixture-actions idle,hovering");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--mixture-actions: 'hovering' is not an action"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(RecognitionCommands, DecodeRefusesAMissingZone) {
   const fs::path zones = scratch() / "zones.yaml";
   std::ofstream(zones) << "zones:\n  - {name: tower, min: [0, 0, 0], max: [1, 1, 1]}\n";
