@@ -142,7 +142,42 @@ RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
     mass += fine_likelihood_[n];
   }
   out.position_m = sum / mass;
+  if (!shoulder_m || config_.distal_edge_weight <= 0.0) return out;
+  cv::Vec3d along = out.position_m - *shoulder_m;
+  along[2] = 0.0;
+  const double along_length_m = cv::norm(along);
+  if (along_length_m <= 0.0) return out;
+  along /= along_length_m;
+  const auto edge_m = distal_edge_m(
+      out.position_m, along, static_cast<float>(config_.distal_edge_fraction) * out.likelihood,
+      mask_integrals);
+  if (edge_m) {
+    out.position_m +=
+        config_.distal_edge_weight * (*edge_m - config_.distal_edge_to_palm_m) * along;
+  }
   return out;
+}
+
+std::optional<double> SubCellRefinement::distal_edge_m(
+    const cv::Vec3d& from_m, const cv::Vec3d& along, float level,
+    const std::vector<cv::Mat>& mask_integrals) const {
+  double previous_m = 0.0;
+  float previous_fit = likelihood_at(from_m, mask_integrals);
+  const int steps =
+      static_cast<int>(std::floor(config_.distal_edge_reach_m / config_.distal_edge_step_m));
+  for (int k = 1; k <= steps; ++k) {
+    const double at_m = k * config_.distal_edge_step_m;
+    const cv::Vec3d p = from_m + at_m * along;
+    if (!reachable_.contains(p)) return std::nullopt;
+    const float fit = likelihood_at(p, mask_integrals);
+    if (fit < level) {
+      const double t = previous_fit > fit ? (previous_fit - level) / (previous_fit - fit) : 0.0;
+      return previous_m + std::clamp(t, 0.0, 1.0) * (at_m - previous_m);
+    }
+    previous_m = at_m;
+    previous_fit = fit;
+  }
+  return std::nullopt;
 }
 
 }  // namespace handgrid::tracker

@@ -31,6 +31,18 @@ struct SubCellRefinementConfig {
   // Points are searched inside the volume of interest grown by this margin, never below its
   // floor (the desk top).
   double volume_margin_m = 0.03;
+  // With the shoulder known, the estimate moves distal_edge_weight of the way along the arm
+  // (horizontally, away from the shoulder) to where the skin ends less distal_edge_to_palm_m:
+  // the first point, scanning away from the shoulder in distal_edge_step_m steps up to
+  // distal_edge_reach_m, whose fit falls below distal_edge_fraction of the fine pass's best. The
+  // plateau centre along a hand moves with what the cube takes behind the palm (a bare forearm,
+  // or a sleeve that cuts the wrist off); the fingertips' edge does not, but moves forward by a
+  // finger length when the hand opens. Their errors differ, so the blend beats either.
+  double distal_edge_weight = 0.65;
+  double distal_edge_fraction = 0.3;
+  double distal_edge_to_palm_m = 0.075;
+  double distal_edge_step_m = 0.005;
+  double distal_edge_reach_m = 0.16;
 };
 
 struct RefinedHand {
@@ -60,6 +72,11 @@ class SubCellRefinement {
  private:
   int min_cameras_seeing_;
   SubCellRefinementConfig config_;
+  // Distance from `from_m` along the unit vector `along` where the fit first drops below
+  // `level`, interpolated between scan steps; nullopt when it stays above it within reach.
+  std::optional<double> distal_edge_m(const cv::Vec3d& from_m, const cv::Vec3d& along, float level,
+                                      const std::vector<cv::Mat>& mask_integrals) const;
+
   std::vector<cv::Vec3d> search_offsets_m_;  // lattice points relative to the lattice centre
   std::vector<cv::Vec3d> fine_offsets_m_;
   std::vector<HandCubeProjection> projections_;  // one per camera

@@ -14,6 +14,7 @@ handgrid_add_test(handgrid_tracker_tests
     tracker_hands_meeting_test.cpp
     tracker_forearm_test.cpp
     tracker_refinement_plateau_test.cpp
+    tracker_distal_edge_test.cpp
     tracker_candidate_ties_test.cpp
     tracker_fixed_point_test.cpp
     tracker_halved_skin_test.cpp

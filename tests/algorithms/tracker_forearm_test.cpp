@@ -14,6 +14,7 @@ TEST(TrackerForearm, AHandAtTheEndOfABareForearmIsNotDraggedTowardsTheElbow) {
   const RigCalibration rig = test::front_and_side_rig();
   TrackerConfig config;
   config.palm_offset_m = {0.0, 0.0, 0.0};  // the cube's centre is the truth
+  config.refinement.distal_edge_to_palm_m = test::kCubeDistalEdge_m;
   config.palm_outward_offset_m = 0.0;
   HandTracker tracker(rig, config, SkinModel::default_model());
   const cv::Vec3d hand_m{1.05, 0.20, 0.10};

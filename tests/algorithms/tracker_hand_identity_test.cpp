@@ -14,6 +14,7 @@ constexpr std::int64_t kFrame_us = 16667;
 TrackerConfig cube_config() {
   TrackerConfig config;
   config.palm_offset_m = {0.0, 0.0, 0.0};
+  config.refinement.distal_edge_to_palm_m = test::kCubeDistalEdge_m;
   config.palm_outward_offset_m = 0.0;
   return config;
 }

@@ -17,6 +17,7 @@ constexpr double kFrame_s = 1.0 / 60.0;
 TrackerConfig cube_config() {
   TrackerConfig config;
   config.palm_offset_m = {0.0, 0.0, 0.0};
+  config.refinement.distal_edge_to_palm_m = test::kCubeDistalEdge_m;
   config.palm_outward_offset_m = 0.0;
   return config;
 }

@@ -123,6 +123,7 @@ TEST(TrackerOneCamera, DepthUncertaintyGrowsWithTheTimeHeld) {
 TrackerConfig cube_config() {
   TrackerConfig config;
   config.palm_offset_m = {0.0, 0.0, 0.0};
+  config.refinement.distal_edge_to_palm_m = test::kCubeDistalEdge_m;
   return config;
 }
 

@@ -27,6 +27,13 @@ cv::Mat render_cubes(const CameraCalibration& camera, cv::Size image_px,
 std::vector<cv::Mat> render_rig_cubes(const RigCalibration& rig,
                                       const std::vector<cv::Vec3d>& hands_m);
 
+// How far ahead of a hand cube's centre the refinement finds the skin's distal edge: a cube
+// sliding d past it keeps (0.05 - d) / 0.05 of the side view's rectangle in skin and about 0.95
+// of the end-on view's, which is 0.3 of the plateau (SubCellRefinementConfig's
+// distal_edge_fraction) at d = 0.034 m. Tests whose truth is the cube's centre use it as the
+// edge-to-palm distance, as they set the palm offset to zero.
+inline constexpr double kCubeDistalEdge_m = 0.034;
+
 inline const cv::Vec3b kSkinBgr{120, 160, 210};  // RGB (210, 160, 120), a medium skin tone
 
 }  // namespace handgrid::tracker::test
