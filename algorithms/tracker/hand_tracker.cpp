@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace handgrid::tracker {
 namespace {
@@ -141,6 +142,33 @@ void HandTracker::keep_hands_apart() {
   right_.stop_approach(left_m);
 }
 
+int HandTracker::claim_unfollowed_hand(const HandSeeds& seeds) {
+  if (!seeds.left_m || !seeds.right_m || !left_.confirmed() || !right_.confirmed() ||
+      cv::norm(left_.position_m() - right_.position_m()) >= config_.exclusive_search_m) {
+    return -1;
+  }
+  HandObservation* clusters[2] = {&observations_.left, &observations_.right};
+  for (int k = 0; k < 2; ++k) {
+    const HandObservation& far = *clusters[k];
+    const HandObservation& near = *clusters[1 - k];
+    if (!far.present || !near.present) continue;
+    if (cv::norm(far.position_m - *seeds.left_m) <= config_.unfollowed_hand_m ||
+        cv::norm(far.position_m - *seeds.right_m) <= config_.unfollowed_hand_m) {
+      continue;
+    }
+    int hand = far.position_m[0] < config_.split.worker_midline_x_m ? 0 : 1;
+    if (config_.left_shoulder_m && config_.right_shoulder_m) {
+      hand = cv::norm(far.position_m - *config_.left_shoulder_m) <=
+                     cv::norm(far.position_m - *config_.right_shoulder_m)
+                 ? 0
+                 : 1;
+    }
+    if (hand != k) std::swap(observations_.left, observations_.right);
+    return hand;
+  }
+  return -1;
+}
+
 void HandTracker::suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                            const std::optional<cv::Vec3d>& other_prediction_m) {
   // A hand that left the volume must not come back as a second track on the hand still tracked:
@@ -228,11 +256,16 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
     left_side_m = left_.position_m();
     right_side_m = right_.position_m();
   }
-  refine(observations_.left, seeds.left_m, left_side_m, right_side_m, config_.left_shoulder_m,
-         seeds.right_m);
-  refine(observations_.right, seeds.right_m, right_side_m, left_side_m, config_.right_shoulder_m,
-         seeds.left_m);
-  separate_collapsed_hands(grid_estimates, seeds);
+  const int unfollowed = claim_unfollowed_hand(seeds);
+  if (unfollowed != 0) {
+    refine(observations_.left, seeds.left_m, left_side_m, right_side_m, config_.left_shoulder_m,
+           seeds.right_m);
+  }
+  if (unfollowed != 1) {
+    refine(observations_.right, seeds.right_m, right_side_m, left_side_m, config_.right_shoulder_m,
+           seeds.left_m);
+  }
+  if (unfollowed < 0) separate_collapsed_hands(grid_estimates, seeds);
   suppress_duplicate_start(observations_.left, left_, seeds.right_m);
   suppress_duplicate_start(observations_.right, right_, seeds.left_m);
   left_.step(t_us, measured(observations_.left), observations_.left.peak_likelihood);

@@ -67,6 +67,11 @@ struct TrackerConfig {
   // last positions: near the other hand the cube also fits the other hand, the skin between them
   // and ghosts, and a search around a prediction that drifted would take the other hand's place.
   double exclusive_search_m = 0.15;
+  // With the tracks nearer than exclusive_search_m, a split cluster farther than this from both
+  // predictions is a hand neither track follows: both tracks sit on the other hand or its arm (a
+  // hand that left the meeting fast). It goes to the hand whose shoulder is nearer, unrefined, so
+  // that hand's track coasts out of its gate and starts again there.
+  double unfollowed_hand_m = 0.25;
 };
 
 struct HandEstimate {
@@ -125,6 +130,9 @@ class HandTracker {
   // Hands that meet stop at each other: removes each confirmed track's velocity towards the
   // other when they are nearer than hands_meeting_m.
   void keep_hands_apart();
+  // Which hand (0 left, 1 right) the split's cluster far from both predictions belongs to, with
+  // that cluster moved to it; -1 when both clusters are near a prediction.
+  int claim_unfollowed_hand(const HandSeeds& seeds);
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);

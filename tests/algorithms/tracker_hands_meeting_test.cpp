@@ -109,5 +109,37 @@ TEST(TrackerHandsMeeting, HandsPassingAtDifferentHeightsSwapSidesNotNames) {
   }
 }
 
+TEST(TrackerHandsMeeting, AHandThatLeavesFasterThanItsSearchIsFoundAgain) {
+  const RigCalibration rig = test::front_and_side_rig();
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
+  // The hands meet 6 cm apart as in the first test, the left one holding a skin-coloured block
+  // (the tower) on the desk; then the left hand is gone from the tower in one frame, 0.37 m away
+  // towards the worker's left, beyond the 6 cm the refinement searches around its prediction. The
+  // left track stays on the block beside the right track, and the left hand is a cluster 0.37 m
+  // from both.
+  const cv::Vec3d left_start_m{0.50, 0.17, 0.05}, right_start_m{1.16, 0.17, 0.08};
+  const cv::Vec3d tower_m{0.79, 0.17, 0.025};
+  const cv::Vec3d left_gone_m{0.45, 0.05, 0.08};
+  const int approach_frames = 12, leave_frame = 50;
+  // The left track coasts out of its gate for the loss timeout (0.5 s, 30 frames) and needs 3
+  // detections to be reported again: 40 frames after leaving it must be on the left hand.
+  const int found_frame = leave_frame + 40;
+  for (int k = 0; k < found_frame + 30; ++k) {
+    const cv::Vec3d left_m =
+        k < leave_frame ? meeting_position(left_start_m, 1.5, k, approach_frames) : left_gone_m;
+    const cv::Vec3d right_m = meeting_position(right_start_m, -1.5, k, approach_frames);
+    const TrackedHands hands =
+        tracker.update(test::render_rig_cubes(rig, {left_m, right_m, tower_m}), k * kFrame_us);
+    if (k < found_frame) continue;
+    ASSERT_TRUE(hands.left.valid) << "frame " << k;
+    ASSERT_TRUE(hands.right.valid) << "frame " << k;
+    EXPECT_LT(cv::norm(hands.left.position_m - left_m), 0.03)
+        << "frame " << k << " left at " << hands.left.position_m;
+    EXPECT_LT(cv::norm(hands.right.position_m - right_m), 0.03)
+        << "frame " << k << " right at " << hands.right.position_m;
+    EXPECT_FALSE(crossed(hands, left_m, right_m)) << "frame " << k;
+  }
+}
+
 }  // namespace
 }  // namespace handgrid::tracker
