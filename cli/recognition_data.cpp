@@ -88,6 +88,20 @@ void add_training_options(CommandLine& cli) {
             "leave out the per-zone height above the lowest point since the palm entered it")
       .option("zone-rise-smoothing", "S",
               "time constant in seconds of the height smoothing before the rise (0: none)", "0.05")
+      .option("zone-soft-edge", "M",
+              "grade each zone's activation over M metres across its surface (0: 0/1, as "
+              "earlier builds)",
+              "0.06")
+      .flag("stillness",
+            "add per hand the seconds the palm has stayed within --stillness-radius of where it "
+            "settled")
+      .option("stillness-radius", "M", "metres the smoothed palm may move and still be still",
+              "0.03")
+      .option("stillness-cap", "S", "most seconds the stillness clock counts", "5")
+      .option("stillness-smoothing", "S",
+              "time constant in seconds of the position smoothing before the stillness clock "
+              "(0: none)",
+              "0.1")
       .flag("other-hand", "each hand's HMMs also see the other hand's features (as the paper)")
       .option("grammar", "FILE", "grammar file (handgrid-grammar/1)",
               default_grammar_file().string());
@@ -115,6 +129,11 @@ recognition::FeatureDefinition feature_definition_from(const CommandLine& cli, d
   features.zone_dwell_start_at_cap = !cli.get_flag("dwell-from-zero");
   features.zone_rise = !cli.get_flag("no-zone-rise");
   features.zone_rise_smoothing_s = cli.get_double("zone-rise-smoothing", 0.0, 10.0);
+  features.zone_soft_edge_m = cli.get_double("zone-soft-edge", 0.0, 1.0);
+  features.stillness = cli.get_flag("stillness");
+  features.stillness_radius_m = cli.get_double("stillness-radius", 1e-3, 1.0);
+  features.stillness_cap_s = cli.get_double("stillness-cap", 0.1, 60.0);
+  features.stillness_smoothing_s = cli.get_double("stillness-smoothing", 0.0, 10.0);
   features.other_hand = cli.get_flag("other-hand");
   return features;
 }

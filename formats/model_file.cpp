@@ -9,6 +9,8 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace handgrid::formats {
@@ -46,6 +48,11 @@ void emit_features(YAML::Emitter& out, const recognition::RecognitionModel& m) {
   out << YAML::Key << "zone_dwell_start_at_cap" << YAML::Value << f.zone_dwell_start_at_cap;
   out << YAML::Key << "zone_rise" << YAML::Value << f.zone_rise;
   out << YAML::Key << "zone_rise_smoothing_s" << YAML::Value << f.zone_rise_smoothing_s;
+  out << YAML::Key << "zone_soft_edge_m" << YAML::Value << f.zone_soft_edge_m;
+  out << YAML::Key << "stillness" << YAML::Value << f.stillness;
+  out << YAML::Key << "stillness_radius_m" << YAML::Value << f.stillness_radius_m;
+  out << YAML::Key << "stillness_cap_s" << YAML::Value << f.stillness_cap_s;
+  out << YAML::Key << "stillness_smoothing_s" << YAML::Value << f.stillness_smoothing_s;
   out << YAML::Key << "other_hand" << YAML::Value << f.other_hand;
   out << YAML::Key << "dimensions" << YAML::Value << YAML::Flow << f.dimension_names();
   out << YAML::EndMap;
@@ -205,6 +212,26 @@ void parse_features(const YamlMap& root, recognition::RecognitionModel& m) {
     if (m.features.zone_rise_smoothing_s < 0.0) {
       features.fail(features.required("zone_rise_smoothing_s", "seconds"),
                     "zone_rise_smoothing_s is negative");
+    }
+  }
+  // Absent in files written before it existed: 0/1 zone activations.
+  if (features.has("zone_soft_edge_m")) {
+    m.features.zone_soft_edge_m = number(features, "zone_soft_edge_m", "metres");
+    if (m.features.zone_soft_edge_m < 0.0) {
+      features.fail(features.required("zone_soft_edge_m", "metres"),
+                    "zone_soft_edge_m is negative");
+    }
+  }
+  // Absent in files written before the stillness clock existed: no such dimension.
+  m.features.stillness = optional_flag(features, "stillness", false);
+  for (const auto& [key, value] :
+       {std::pair<const char*, double*>{"stillness_radius_m", &m.features.stillness_radius_m},
+        {"stillness_cap_s", &m.features.stillness_cap_s},
+        {"stillness_smoothing_s", &m.features.stillness_smoothing_s}}) {
+    if (!features.has(key)) continue;
+    *value = number(features, key, "a number");
+    if (*value < 0.0 || (*value == 0.0 && std::string_view(key) != "stillness_smoothing_s")) {
+      features.fail(features.required(key, "a number"), std::string(key) + " is out of range");
     }
   }
   m.features.other_hand = optional_flag(features, "other_hand", true);

@@ -1,5 +1,9 @@
 #include "algorithms/recognition/feature_definition.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace handgrid::recognition {
 
 bool ZoneBox::contains(const cv::Vec3d& p_m) const {
@@ -7,6 +11,19 @@ bool ZoneBox::contains(const cv::Vec3d& p_m) const {
     if (p_m[i] < min_m[i] || p_m[i] > max_m[i]) return false;
   }
   return true;
+}
+
+double ZoneBox::signed_distance(const cv::Vec3d& p_m) const {
+  double inside = std::numeric_limits<double>::infinity();
+  double outside_sq = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double below = min_m[i] - p_m[i];
+    const double above = p_m[i] - max_m[i];
+    const double excess = std::max({below, above, 0.0});
+    outside_sq += excess * excess;
+    inside = std::min(inside, std::min(-below, -above));
+  }
+  return outside_sq > 0.0 ? -std::sqrt(outside_sq) : inside;
 }
 
 std::vector<std::string> FeatureDefinition::dimension_names() const {
@@ -23,6 +40,7 @@ std::vector<std::string> FeatureDefinition::dimension_names() const {
     if (zone_rise) {
       for (const std::string& z : zones(hand)) names.push_back(prefix + "rise_in_" + z);
     }
+    if (stillness) names.push_back(prefix + "seconds_still");
   }
   return names;
 }

@@ -22,6 +22,9 @@ struct ZoneBox {
   cv::Vec3d min_m{};
   cv::Vec3d max_m{};
   bool contains(const cv::Vec3d& p_m) const;
+  // Metres from p_m to the box's surface: positive inside (to the nearest face), negative
+  // outside (to the nearest point of the box).
+  double signed_distance(const cv::Vec3d& p_m) const;
 };
 
 inline constexpr int kKinematicDimensions = 9;  // velocity, acceleration, jerk; x y z each
@@ -64,10 +67,30 @@ struct FeatureDefinition {
   // stands or how high the tower has grown.
   bool zone_rise = false;
   double zone_rise_smoothing_s = 0.05;
+  // Beyond the paper: with zone_soft_edge_m > 0 a zone's activation is graded across its
+  // surface instead of 0/1 — 0.5 + signed distance / (2 · zone_soft_edge_m), clamped to [0, 1],
+  // so 0.5 on the surface, 1 from zone_soft_edge_m inside — so that a palm resting on a zone's
+  // edge under centimetre noise reads as a steady 0.5 rather than flickering between 0 and 1.
+  // Only the activation dimension; the dwell clock and the rise keep the box's hard test.
+  double zone_soft_edge_m = 0.0;
+  // Beyond the paper: per hand one more dimension, the seconds the palm has stayed within
+  // stillness_radius_m of where it settled (at most stillness_cap_s), on its position smoothed
+  // causally with the time constant stillness_smoothing_s. A hand resting for seconds (on a
+  // zone's edge, where the zone activation flickers, or hovering after its placing) reads as
+  // still however often the dwell clock restarts; taking a part never keeps the palm in a few
+  // centimetres for long. Zone-free and position-free: only displacements count. The clock
+  // restarts (from 0) whenever the smoothed palm leaves the radius, around its new position;
+  // at the first position it starts at the cap, as the dwell clock does with
+  // zone_dwell_start_at_cap, since a stream seldom starts in the middle of a step.
+  bool stillness = false;
+  double stillness_radius_m = 0.03;
+  double stillness_cap_s = 5.0;
+  double stillness_smoothing_s = 0.1;
 
   int hand_dimension(HandSide hand) const {
     return kKinematicDimensions +
-           static_cast<int>(zones(hand).size()) * (1 + (zone_dwell ? 1 : 0) + (zone_rise ? 1 : 0));
+           static_cast<int>(zones(hand).size()) * (1 + (zone_dwell ? 1 : 0) + (zone_rise ? 1 : 0)) +
+           (stillness ? 1 : 0);
   }
   // The left hand's block, then the right hand's.
   int dimension() const { return hand_dimension(HandSide::left) + hand_dimension(HandSide::right); }

@@ -21,6 +21,13 @@ HandFeatureStream::HandFeatureStream(const FeatureDefinition& definition, HandSi
                      : 0.0),
       lowest_z_in_zone_m_(zones_.size()),
       rise_in_zone_m_(zones_.size(), 0.0),
+      soft_edge_m_(definition.zone_soft_edge_m),
+      stillness_(definition.stillness),
+      still_radius_m_(definition.stillness_radius_m),
+      still_cap_frames_(definition.stillness_cap_s * definition.fps),
+      still_keep_(definition.stillness_smoothing_s > 0.0
+                      ? std::exp(-1.0 / (definition.fps * definition.stillness_smoothing_s))
+                      : 0.0),
       bridge_(definition.max_bridged_gap),
       velocity_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)),
       acceleration_(smoothed_derivative_weights(definition.smoothing_half_width, definition.fps)),
@@ -42,6 +49,22 @@ void HandFeatureStream::update_rise(const cv::Vec3d& p_m) {
     }
     lowest = lowest ? std::min(*lowest, *smoothed_z_m_) : *smoothed_z_m_;
     rise_in_zone_m_[z] = *smoothed_z_m_ - *lowest;
+  }
+}
+
+void HandFeatureStream::update_stillness(const cv::Vec3d& p_m) {
+  if (!still_smoothed_m_) {
+    still_smoothed_m_ = p_m;
+    still_anchor_m_ = p_m;
+    still_frames_ = still_cap_frames_;
+    return;
+  }
+  *still_smoothed_m_ = still_keep_ * *still_smoothed_m_ + (1.0 - still_keep_) * p_m;
+  if (cv::norm(*still_smoothed_m_ - still_anchor_m_) > still_radius_m_) {
+    still_anchor_m_ = *still_smoothed_m_;
+    still_frames_ = 0.0;
+  } else {
+    still_frames_ = std::min(still_frames_ + 1.0, still_cap_frames_);
   }
 }
 
@@ -68,6 +91,8 @@ void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
     dwell_frames_.push_slot() = frames_in_zone_;
     update_rise(p);
     rises_m_.push_slot() = rise_in_zone_m_;
+    update_stillness(p);
+    still_frames_queue_.push_back(still_frames_);
     velocity_.push(p, v);
   }
   if (finishing) velocity_.finish(v);
@@ -89,7 +114,11 @@ void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
       f[6 + i] = x[i];
     }
     for (std::size_t z = 0; z < zones_.size(); ++z) {
-      f[9 + static_cast<int>(z)] = zones_[z].contains(positions_.front()) ? 1.0 : 0.0;
+      f[9 + static_cast<int>(z)] =
+          soft_edge_m_ > 0.0 ? std::clamp(0.5 + zones_[z].signed_distance(positions_.front()) /
+                                                    (2.0 * soft_edge_m_),
+                                          0.0, 1.0)
+                             : (zones_[z].contains(positions_.front()) ? 1.0 : 0.0);
       if (zone_dwell_) {
         f[9 + static_cast<int>(zones_.size() + z)] = dwell_frames_.front()[z] / fps_;
       }
@@ -98,7 +127,9 @@ void HandFeatureStream::drain(std::vector<FeatureVector>& out, bool finishing) {
         f[first + static_cast<int>(z)] = rises_m_.front()[z];
       }
     }
+    if (stillness_) f[dimension_ - 1] = still_frames_queue_.front() / fps_;
     out.push_back(f);
+    still_frames_queue_.pop_front();
     positions_.pop_front();
     dwell_frames_.pop_front();
     rises_m_.pop_front();

@@ -28,6 +28,7 @@ class HandFeatureStream {
  private:
   void drain(std::vector<FeatureVector>& out, bool finishing);
   void update_rise(const cv::Vec3d& p_m);
+  void update_stillness(const cv::Vec3d& p_m);
 
   int dimension_;
   bool zone_dwell_;
@@ -42,6 +43,14 @@ class HandFeatureStream {
   std::optional<double> smoothed_z_m_;
   std::vector<std::optional<double>> lowest_z_in_zone_m_;  // empty outside the zone
   std::vector<double> rise_in_zone_m_;
+  double soft_edge_m_;
+  bool stillness_;
+  double still_radius_m_;
+  double still_cap_frames_;
+  double still_keep_;  // as rise_keep_, for the stillness clock's smoothed position
+  std::optional<cv::Vec3d> still_smoothed_m_;
+  cv::Vec3d still_anchor_m_{};
+  double still_frames_ = 0.0;  // of the newest bridged position
   GapBridge bridge_;
   CentredFilter velocity_;
   CentredFilter acceleration_;
@@ -50,6 +59,7 @@ class HandFeatureStream {
   RingQueue<cv::Vec3d> positions_;
   RingQueue<std::vector<double>> dwell_frames_;
   RingQueue<std::vector<double>> rises_m_;
+  RingQueue<double> still_frames_queue_;
   RingQueue<cv::Vec3d> velocities_;
   RingQueue<cv::Vec3d> accelerations_;
   // Each stage's output of the frame being pushed, kept so that their capacity is reused.

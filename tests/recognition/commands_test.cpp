@@ -98,13 +98,16 @@ TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
   }));
   EXPECT_EQ(m.right.actions.front().hmm.size(), 6);
   // The defaults: each hand sees its own block, with the zone dwell features capped at 10 s
-  // (a palm inside a zone at the start counted at the cap) and the zone rise features.
+  // (a palm inside a zone at the start counted at the cap) and the zone rise features,
   EXPECT_FALSE(m.features.other_hand);
   EXPECT_TRUE(m.features.zone_dwell);
   EXPECT_DOUBLE_EQ(m.features.zone_dwell_cap_s, 10.0);
   EXPECT_TRUE(m.features.zone_dwell_start_at_cap);
   EXPECT_TRUE(m.features.zone_rise);
   EXPECT_DOUBLE_EQ(m.features.zone_rise_smoothing_s, 0.05);
+  // and zone activations graded over 6 cm across each zone's surface; no stillness clock.
+  EXPECT_DOUBLE_EQ(m.features.zone_soft_edge_m, 0.06);
+  EXPECT_FALSE(m.features.stillness);
   EXPECT_EQ(m.right.dimension(), 9 + 3 + 3 + 3);
   EXPECT_EQ(m.left.dimension(), 9 + 2 + 2 + 2);
 }

@@ -205,6 +205,83 @@ TEST(WorkflowFeatures, ZoneRiseSmoothsTheHeightFirst) {
   EXPECT_NEAR(f(right_tower_rise, 11), 0.02 * (1.0 - keep * keep), 1e-12);
 }
 
+TEST(ZoneBox, SignedDistanceIsPositiveInsideNegativeOutside) {
+  const ZoneBox box{"b", {0.0, 0.0, 0.0}, {1.0, 2.0, 3.0}};
+  EXPECT_DOUBLE_EQ(box.signed_distance({0.5, 1.0, 1.0}), 0.5);  // nearest face x
+  EXPECT_DOUBLE_EQ(box.signed_distance({0.9, 1.0, 1.0}), 0.1);
+  EXPECT_DOUBLE_EQ(box.signed_distance({1.3, 1.0, 1.0}), -0.3);
+  EXPECT_NEAR(box.signed_distance({1.3, 2.4, 1.0}), -0.5, 1e-12);  // to the edge: 0.3, 0.4
+}
+
+TEST(WorkflowFeatures, SoftZoneEdgeGradesTheActivationAcrossTheSurface) {
+  FeatureDefinition d = default_feature_definition();
+  d.zone_soft_edge_m = 0.02;
+  // The left hand crosses the bolt box's face x = 0.5 (y, z well inside), from 0.53 to 0.47 m.
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 7; ++t) {
+    left.emplace_back(cv::Vec3d(0.53 - 0.01 * t, 0.1, 0.1));
+    right.emplace_back(cv::Vec3d(1.2, -0.05, 0.1));
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  const int left_in_bolt_box = 9;
+  EXPECT_NEAR(f(left_in_bolt_box, 0), 0.0, 1e-12);   // 3 cm outside
+  EXPECT_NEAR(f(left_in_bolt_box, 2), 0.25, 1e-12);  // 1 cm outside
+  EXPECT_NEAR(f(left_in_bolt_box, 3), 0.5, 1e-12);   // on the face
+  EXPECT_NEAR(f(left_in_bolt_box, 4), 0.75, 1e-12);
+  EXPECT_NEAR(f(left_in_bolt_box, 6), 1.0, 1e-12);
+  d.zone_soft_edge_m = 0.0;  // as earlier builds: 0/1
+  const Eigen::MatrixXd hard = workflow_features(d, kZones, left, right);
+  EXPECT_DOUBLE_EQ(hard(left_in_bolt_box, 2), 0.0);
+  EXPECT_DOUBLE_EQ(hard(left_in_bolt_box, 4), 1.0);
+}
+
+TEST(WorkflowFeatures, StillnessClockCountsSecondsWithinTheRadius) {
+  FeatureDefinition d = default_feature_definition();
+  d.stillness = true;
+  d.stillness_radius_m = 0.03;
+  d.stillness_cap_s = 0.5;        // 30 frames
+  d.stillness_smoothing_s = 0.0;  // the raw positions, so that the counts are exact
+  ASSERT_EQ(d.dimension(), 9 + 2 + 1 + 9 + 3 + 1);
+  // The left hand rests (at the cap from its first position), jitters by 2 cm at frames 10-19
+  // (within the radius: still), then moves 5 cm at frame 40 and rests there. The right hand
+  // moves 1 cm a frame for 20 frames (never still: each frame leaves the last anchor's radius
+  // after at most 3 frames), then rests.
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 100; ++t) {
+    const double jitter = t >= 10 && t < 20 && t % 2 == 0 ? 0.02 : 0.0;
+    left.emplace_back(cv::Vec3d(0.6 + jitter, -0.05, t < 40 ? 0.1 : 0.15));
+    right.emplace_back(cv::Vec3d(1.2 + 0.01 * std::min(t, 20), -0.05, 0.1));
+  }
+  const Eigen::MatrixXd f = workflow_features(d, kZones, left, right);
+  const int left_still = 11;
+  const int right_still = 12 + 12;
+  EXPECT_EQ(d.dimension_names()[left_still], "left_seconds_still");
+  EXPECT_EQ(d.dimension_names()[right_still], "right_seconds_still");
+  EXPECT_DOUBLE_EQ(f(left_still, 0), 0.5);   // a stream starts with the hand settled
+  EXPECT_DOUBLE_EQ(f(left_still, 15), 0.5);  // 2 cm of jitter is not a move
+  EXPECT_DOUBLE_EQ(f(left_still, 40), 0.0);  // 5 cm is: the clock restarts
+  EXPECT_DOUBLE_EQ(f(left_still, 52), 12.0 / 60.0);
+  EXPECT_DOUBLE_EQ(f(left_still, 90), 0.5);  // capped
+  for (int t = 5; t <= 20; ++t) EXPECT_LT(f(right_still, t), 4.0 / 60.0) << t;
+  EXPECT_DOUBLE_EQ(f(right_still, 50), 0.5);
+}
+
+TEST(WorkflowFeatures, WithoutStillnessTheVectorIsUnchanged) {
+  FeatureDefinition with = default_feature_definition();
+  with.stillness = true;
+  const FeatureDefinition without = default_feature_definition();
+  std::vector<std::optional<cv::Vec3d>> left, right;
+  for (int t = 0; t < 40; ++t) {
+    left.emplace_back(cv::Vec3d(0.4, 0.1, 0.1 + 0.001 * t));
+    right.emplace_back(cv::Vec3d(0.8, 0.1, 0.2 - 0.002 * t));
+  }
+  const Eigen::MatrixXd a = workflow_features(with, kZones, left, right);
+  const Eigen::MatrixXd b = workflow_features(without, kZones, left, right);
+  ASSERT_EQ(a.rows(), b.rows() + 2);
+  EXPECT_EQ(a.block(0, 0, 11, a.cols()), b.block(0, 0, 11, b.cols()));
+  EXPECT_EQ(a.block(12, 0, 12, a.cols()), b.block(11, 0, 12, b.cols()));
+}
+
 TEST(WorkflowFeatureStream, EmitsEachFrameLookaheadFramesLater) {
   const FeatureDefinition d = default_feature_definition();
   ASSERT_EQ(d.lookahead_frames(), 2 + 3 * 3);

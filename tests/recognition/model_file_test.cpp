@@ -293,6 +293,45 @@ TEST(ModelFile, RiseAndDwellStartReadBack) {
   EXPECT_EQ(out.right.dimension(), 30);
 }
 
+TEST(ModelFile, OlderModelsHaveNoStillness) {
+  const RecognitionModel m = formats::read_model(write_text(
+      "legacy-still.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  EXPECT_FALSE(m.features.stillness);
+  EXPECT_DOUBLE_EQ(m.features.zone_soft_edge_m, 0.0);
+}
+
+TEST(ModelFile, StillnessReadsBack) {
+  RecognitionModel in = formats::read_model(write_text(
+      "still.model.yaml", small_model_text("{idle: {assemble: 1}, assemble: {idle: 1}}")));
+  in.features.stillness = true;
+  in.features.stillness_radius_m = 0.025;
+  in.features.stillness_cap_s = 4.5;
+  in.features.stillness_smoothing_s = 0.0625;
+  in.features.zone_soft_edge_m = 0.015;
+  const int d = in.features.dimension();
+  in.normalisation.mean = Eigen::VectorXd::Zero(d);
+  in.normalisation.scale = Eigen::VectorXd::Ones(d);
+  for (CompositeHmm* hand : {&in.left, &in.right}) {
+    for (ActionHmm& a : hand->actions) {
+      for (GaussianState& s : a.hmm.states) {
+        s.mean = Eigen::VectorXd::Zero(d);
+        s.variance = Eigen::VectorXd::Ones(d);
+      }
+    }
+  }
+  const auto path = std::filesystem::path(::testing::TempDir()) / "still-round-trip.model.yaml";
+  formats::write_model(path, in);
+  const RecognitionModel out = formats::read_model(path);
+  EXPECT_TRUE(out.features.stillness);
+  EXPECT_DOUBLE_EQ(out.features.stillness_radius_m, 0.025);
+  EXPECT_DOUBLE_EQ(out.features.stillness_cap_s, 4.5);
+  EXPECT_DOUBLE_EQ(out.features.stillness_smoothing_s, 0.0625);
+  EXPECT_DOUBLE_EQ(out.features.zone_soft_edge_m, 0.015);
+  EXPECT_EQ(out.features.dimension(), d);
+  EXPECT_EQ(out.features.dimension_names().back(), "right_seconds_still");
+  EXPECT_EQ(out.right.dimension(), d);
+}
+
 // The left hand's assemble with a variant entered only after idle (composite_hmm.hpp).
 std::string model_with_variant_text(const std::string& left_transitions) {
   const std::string dims = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";

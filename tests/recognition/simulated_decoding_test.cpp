@@ -65,14 +65,20 @@ class SimulatedDecoding : public ::testing::Test {
     exit_model_ = new RecognitionModel(train_recognition_model(test_models::tower_grammar(),
                                                                default_feature_definition(),
                                                                layout_zones(), train, with_exits));
-    // The train command's defaults: own hand's block plus the zone dwell and rise features.
+    // The train command's defaults: own hand's block plus the zone dwell and rise features and
+    // the graded zone activations.
     FeatureDefinition with_dwell = default_feature_definition();
     with_dwell.zone_dwell = true;
     with_dwell.zone_dwell_cap_s = 10.0;
     with_dwell.zone_dwell_start_at_cap = true;
     with_dwell.zone_rise = true;
+    with_dwell.zone_soft_edge_m = 0.06;
     dwell_model_ = new RecognitionModel(train_recognition_model(
         test_models::tower_grammar(), with_dwell, layout_zones(), train, {}));
+    FeatureDefinition with_stillness = with_dwell;
+    with_stillness.stillness = true;
+    stillness_model_ = new RecognitionModel(train_recognition_model(
+        test_models::tower_grammar(), with_stillness, layout_zones(), train, {}));
     HmmTrainingOptions with_mixtures;
     with_mixtures.mixtures = 3;
     with_mixtures.mixture_actions = {Action::idle, Action::assemble};
@@ -92,6 +98,7 @@ class SimulatedDecoding : public ::testing::Test {
     delete floor_model_;
     delete exit_model_;
     delete dwell_model_;
+    delete stillness_model_;
     delete both_hands_model_;
     delete mixture_model_;
     delete test_;
@@ -132,6 +139,7 @@ class SimulatedDecoding : public ::testing::Test {
   static RecognitionModel* floor_model_;
   static RecognitionModel* exit_model_;
   static RecognitionModel* dwell_model_;
+  static RecognitionModel* stillness_model_;
   static RecognitionModel* both_hands_model_;
   static RecognitionModel* mixture_model_;
   static std::vector<LabelledSequence>* test_;
@@ -142,6 +150,7 @@ RecognitionModel* SimulatedDecoding::variant_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::floor_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::exit_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::dwell_model_ = nullptr;
+RecognitionModel* SimulatedDecoding::stillness_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::both_hands_model_ = nullptr;
 RecognitionModel* SimulatedDecoding::mixture_model_ = nullptr;
 std::vector<LabelledSequence>* SimulatedDecoding::test_ = nullptr;
@@ -170,6 +179,11 @@ TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithEarlyExits) {
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithZoneDwell) {
   ASSERT_EQ(dwell_model_->right.dimension(), 9 + 3 + 3 + 3);  // activations, dwell, rise
   EXPECT_GE(online_agreement(dwell_model_), 0.999);
+}
+
+TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineWithStillness) {
+  ASSERT_EQ(stillness_model_->right.dimension(), 9 + 3 + 3 + 3 + 1);  // and the clock
+  EXPECT_GE(online_agreement(stillness_model_), 0.999);
 }
 
 TEST_F(SimulatedDecoding, FixedPointOnlineAgreesWithFloatOnlineSeeingTheOtherHand) {
