@@ -148,37 +148,19 @@ RefinedHand SubCellRefinement::refine(const cv::Vec3d& start_m,
   const double along_length_m = cv::norm(along);
   if (along_length_m <= 0.0) return out;
   along /= along_length_m;
-  const float edge_level = static_cast<float>(config_.distal_edge_fraction) * out.likelihood;
-  auto edge_m = distal_edge_m(out.position_m, along, edge_level, mask_integrals);
-  cv::Vec3d hand_along = along;
-  if (edge_m && config_.distal_edge_yaw_rad > 0.0) {
-    // The hand's direction is where its skin runs farthest. The arm's line stays unless a turned
-    // scan runs at least a step farther: along a straight hand the turned scans end as far, give
-    // or take the interpolation, and would jitter the estimate sideways.
-    const double c = std::cos(config_.distal_edge_yaw_rad);
-    const double s = std::sin(config_.distal_edge_yaw_rad);
-    for (const double side : {-1.0, 1.0}) {
-      const cv::Vec3d turned(c * along[0] - side * s * along[1], side * s * along[0] + c * along[1],
-                             0.0);
-      const auto turned_edge_m =
-          distal_edge_m(out.position_m, turned, edge_level, mask_integrals, other_hand_m);
-      if (turned_edge_m && *turned_edge_m >= *edge_m + config_.distal_edge_step_m) {
-        edge_m = turned_edge_m;
-        hand_along = turned;
-      }
-    }
-  }
+  const auto edge_m = distal_edge_m(
+      out.position_m, along, static_cast<float>(config_.distal_edge_fraction) * out.likelihood,
+      mask_integrals);
   if (edge_m) {
     out.position_m +=
-        config_.distal_edge_weight * (*edge_m - config_.distal_edge_to_palm_m) * hand_along;
+        config_.distal_edge_weight * (*edge_m - config_.distal_edge_to_palm_m) * along;
   }
   return out;
 }
 
 std::optional<double> SubCellRefinement::distal_edge_m(
     const cv::Vec3d& from_m, const cv::Vec3d& along, float level,
-    const std::vector<cv::Mat>& mask_integrals,
-    const std::optional<cv::Vec3d>& other_hand_m) const {
+    const std::vector<cv::Mat>& mask_integrals) const {
   double previous_m = 0.0;
   float previous_fit = likelihood_at(from_m, mask_integrals);
   const int steps =
@@ -187,7 +169,6 @@ std::optional<double> SubCellRefinement::distal_edge_m(
     const double at_m = k * config_.distal_edge_step_m;
     const cv::Vec3d p = from_m + at_m * along;
     if (!reachable_.contains(p)) return std::nullopt;
-    if (other_hand_m && cv::norm(p - *other_hand_m) < cv::norm(p - from_m)) return std::nullopt;
     const float fit = likelihood_at(p, mask_integrals);
     if (fit < level) {
       const double t = previous_fit > fit ? (previous_fit - level) / (previous_fit - fit) : 0.0;

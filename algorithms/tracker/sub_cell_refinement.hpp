@@ -31,28 +31,18 @@ struct SubCellRefinementConfig {
   // Points are searched inside the volume of interest grown by this margin, never below its
   // floor (the desk top).
   double volume_margin_m = 0.03;
-  // With the shoulder known, the estimate moves distal_edge_weight of the way along the hand
-  // (horizontally, away from the shoulder; distal_edge_yaw_rad below) to where the skin ends less
-  // distal_edge_to_palm_m (0.08 m with the turned scans, chosen on the tuning recordings, where
-  // the mean y error is then +0.0003 m left and +0.0013 m right; it was 0.075 m with the arm's
-  // line only): the first point, scanning away from the shoulder in distal_edge_step_m steps up to
+  // With the shoulder known, the estimate moves distal_edge_weight of the way along the arm
+  // (horizontally, away from the shoulder) to where the skin ends less distal_edge_to_palm_m:
+  // the first point, scanning away from the shoulder in distal_edge_step_m steps up to
   // distal_edge_reach_m, whose fit falls below distal_edge_fraction of the fine pass's best. The
   // plateau centre along a hand moves with what the cube takes behind the palm (a bare forearm,
   // or a sleeve that cuts the wrist off); the fingertips' edge does not, but moves forward by a
   // finger length when the hand opens. Their errors differ, so the blend beats either.
   double distal_edge_weight = 0.65;
   double distal_edge_fraction = 0.3;
-  double distal_edge_to_palm_m = 0.08;
+  double distal_edge_to_palm_m = 0.075;
   double distal_edge_step_m = 0.005;
   double distal_edge_reach_m = 0.16;
-  // The fingers do not point along the arm's line from the shoulder: a resting or reaching hand
-  // turns inward by up to half a radian, so a scan along that line leaves the hand through its
-  // side, short of the fingertips, by an amount that changes with each worker's habit. The edge
-  // is also scanned at +-distal_edge_yaw_rad about that line (horizontally), and the longest run
-  // of skin, the hand's own direction, is the one the estimate moves along when it runs at least
-  // distal_edge_step_m farther than the arm's line and never reaches a point nearer the other
-  // hand than this one, whose skin it would run on where the hands meet (0: the arm's line only).
-  double distal_edge_yaw_rad = 0.3;
 };
 
 struct RefinedHand {
@@ -84,11 +74,8 @@ class SubCellRefinement {
   SubCellRefinementConfig config_;
   // Distance from `from_m` along the unit vector `along` where the fit first drops below
   // `level`, interpolated between scan steps; nullopt when it stays above it within reach.
-  // With `other_hand_m`, a scan that reaches a point nearer the other hand than `from_m` gives
-  // nullopt: the skin it runs along may be the other hand's.
   std::optional<double> distal_edge_m(const cv::Vec3d& from_m, const cv::Vec3d& along, float level,
-                                      const std::vector<cv::Mat>& mask_integrals,
-                                      const std::optional<cv::Vec3d>& other_hand_m = {}) const;
+                                      const std::vector<cv::Mat>& mask_integrals) const;
 
   std::vector<cv::Vec3d> search_offsets_m_;  // lattice points relative to the lattice centre
   std::vector<cv::Vec3d> fine_offsets_m_;

@@ -6,8 +6,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 
 namespace handgrid::tracker {
@@ -28,12 +26,11 @@ class TrackerDistalEdge : public ::testing::Test {
     }
   }
 
-  RefinedHand refine(double weight, double edge_to_palm_m, double yaw_rad = 0.3) {
+  RefinedHand refine(double weight, double edge_to_palm_m) {
     const TrackerConfig config;
     SubCellRefinementConfig refinement_config = config.refinement;
     refinement_config.distal_edge_weight = weight;
     refinement_config.distal_edge_to_palm_m = edge_to_palm_m;
-    refinement_config.distal_edge_yaw_rad = yaw_rad;
     SubCellRefinement refinement(rig, config.grid, config.scale_level, config.min_cameras_seeing,
                                  refinement_config);
     return refinement.refine(middle_m, integrals, std::nullopt, std::nullopt, shoulder_m);
@@ -82,72 +79,6 @@ TEST_F(TrackerDistalEdge, WithoutAShoulderTheEdgeIsNotUsed) {
   const RefinedHand a = with_edge.refine(middle_m, integrals);
   const RefinedHand b = without_edge.refine(middle_m, integrals);
   EXPECT_EQ(a.position_m, b.position_m);
-}
-
-// A slender slab as long as a hand with its fingers (3 cm cubes every centimetre from 4 cm behind
-// to 8 cm ahead of middle_m along `axis`: 15 cm of skin, 3 cm wide and high), turned 0.3 rad
-// inward about z (its far end towards -x), as a resting hand turns its fingers towards the
-// worker's midline, while the shoulder stays straight behind in y.
-class TrackerDistalEdgeTurnedHand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::vector<cv::Vec3d> slab_m;
-    for (int k = -4; k <= 8; ++k) slab_m.push_back(middle_m + 0.01 * k * axis);
-    std::vector<cv::Mat> frames;
-    for (const CameraCalibration& camera : rig.cameras) {
-      frames.push_back(
-          test::render_cubes(camera, cv::Size(rig.image_width, rig.image_height), slab_m, 0.03));
-    }
-    HandTracker tracker(rig, TrackerConfig{}, SkinModel::default_model());
-    tracker.update(frames, 0);
-    for (const cv::Mat& mask : tracker.skin_masks()) {
-      integrals.emplace_back();
-      cv::integral(mask, integrals.back(), CV_32S);
-    }
-  }
-
-  RefinedHand refine(double weight, double yaw_rad) {
-    const TrackerConfig config;
-    SubCellRefinementConfig refinement_config = config.refinement;
-    refinement_config.distal_edge_weight = weight;
-    refinement_config.distal_edge_to_palm_m = 0.05;
-    refinement_config.distal_edge_yaw_rad = yaw_rad;
-    SubCellRefinement refinement(rig, config.grid, config.scale_level, config.min_cameras_seeing,
-                                 refinement_config);
-    return refinement.refine(middle_m, integrals, std::nullopt, std::nullopt, shoulder_m);
-  }
-
-  const RigCalibration rig = test::front_and_side_rig();
-  const cv::Vec3d middle_m{1.05, 0.16, 0.10};
-  const cv::Vec3d axis{-std::sin(0.3), std::cos(0.3), 0.0};
-  const cv::Vec3d shoulder_m{1.05, -0.25, 0.35};
-  std::vector<cv::Mat> integrals;
-};
-
-TEST_F(TrackerDistalEdgeTurnedHand, TheEstimateMovesAlongTheHandNotAlongTheArm) {
-  const RefinedHand plateau = refine(0.0, 0.3);
-  const RefinedHand edge = refine(1.0, 0.3);
-  ASSERT_GT(edge.likelihood, 0.5f);
-  const cv::Vec3d moved_m = edge.position_m - plateau.position_m;
-  ASSERT_GT(cv::norm(moved_m), 0.005) << moved_m;
-  // Parallel to the slab: no component across it. A scan along the arm's line (+y) would move
-  // the estimate 0.3 rad off the slab's axis, across it by 0.3 of the distance moved.
-  const double across_m = moved_m[0] * axis[1] - moved_m[1] * axis[0];
-  EXPECT_LT(std::abs(across_m), 0.001) << moved_m;
-  EXPECT_EQ(moved_m[2], 0.0);
-}
-
-TEST_F(TrackerDistalEdgeTurnedHand, AlongTheArmTheScanLeavesThroughTheSide) {
-  // Scanning along +y from the plateau centre, the cube slides off the turned slab sideways
-  // (0.3 m across per metre along: off its 3 cm width after about 5 cm) before the slab's far
-  // end, about 8 cm ahead: the hand's own direction is the longer run, and the estimate along the
-  // arm's line alone ends further back along the slab.
-  const RefinedHand arm_only = refine(1.0, 0.0);
-  const RefinedHand turned = refine(1.0, 0.3);
-  const double arm_only_along_m = (arm_only.position_m - middle_m).dot(axis);
-  const double turned_along_m = (turned.position_m - middle_m).dot(axis);
-  EXPECT_GT(turned_along_m, arm_only_along_m + 0.003)
-      << arm_only.position_m << " " << turned.position_m;
 }
 
 }  // namespace
