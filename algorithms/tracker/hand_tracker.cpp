@@ -142,6 +142,22 @@ void HandTracker::keep_hands_apart() {
   right_.stop_approach(left_m);
 }
 
+void HandTracker::meeting_sides(cv::Vec3d& left_m, cv::Vec3d& right_m) const {
+  if (!config_.meeting_sides_across_shoulders || !config_.left_shoulder_m ||
+      !config_.right_shoulder_m) {
+    return;
+  }
+  cv::Vec3d across = *config_.right_shoulder_m - *config_.left_shoulder_m;
+  across[2] = 0.0;
+  const double length_m = cv::norm(across);
+  if (length_m <= 0.0) return;
+  across /= length_m;
+  // The refinement's side test only needs two points mirrored about the dividing plane.
+  const cv::Vec3d middle_m = 0.5 * (left_m + right_m);
+  left_m = middle_m - 0.01 * across;
+  right_m = middle_m + 0.01 * across;
+}
+
 int HandTracker::claim_unfollowed_hand(const HandSeeds& seeds) {
   if (!seeds.left_m || !seeds.right_m || !left_.confirmed() || !right_.confirmed() ||
       cv::norm(left_.position_m() - right_.position_m()) >= config_.exclusive_search_m) {
@@ -255,6 +271,7 @@ TrackedHands HandTracker::update(const std::vector<cv::Mat>& images,
       cv::norm(left_.position_m() - right_.position_m()) < config_.exclusive_search_m) {
     left_side_m = left_.position_m();
     right_side_m = right_.position_m();
+    meeting_sides(*left_side_m, *right_side_m);
   }
   const int unfollowed = claim_unfollowed_hand(seeds);
   if (unfollowed != 0) {

@@ -67,6 +67,12 @@ struct TrackerConfig {
   // last positions: near the other hand the cube also fits the other hand, the skin between them
   // and ghosts, and a search around a prediction that drifted would take the other hand's place.
   double exclusive_search_m = 0.15;
+  // The plane dividing the two sides is then the one through the middle of the two tracks at
+  // right angles to the line between the shoulders, not to the line between the tracks: the left
+  // hand comes from the left, and where the palms are 5 cm apart at the tower the two tracks can
+  // both end up on the nearer hand, lying one behind the other, which turns the plane between
+  // them front to back and leaves the right track on the left hand's side.
+  bool meeting_sides_across_shoulders = true;
   // With the tracks nearer than exclusive_search_m, a split cluster farther than this from both
   // predictions is a hand neither track follows: both tracks sit on the other hand or its arm (a
   // hand that left the meeting fast). It goes to the hand whose shoulder is nearer, unrefined, so
@@ -133,6 +139,9 @@ class HandTracker {
   // Which hand (0 left, 1 right) the split's cluster far from both predictions belongs to, with
   // that cluster moved to it; -1 when both clusters are near a prediction.
   int claim_unfollowed_hand(const HandSeeds& seeds);
+  // Moves the two tracks' positions (the points whose bisecting plane divides their searches)
+  // so that the plane lies across the shoulders' line (meeting_sides_across_shoulders).
+  void meeting_sides(cv::Vec3d& left_m, cv::Vec3d& right_m) const;
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);

@@ -141,5 +141,42 @@ TEST(TrackerHandsMeeting, AHandThatLeavesFasterThanItsSearchIsFoundAgain) {
   }
 }
 
+TEST(TrackerHandsMeeting, TouchingHandsKeepTheirNamesWhenOneLeaves) {
+  const RigCalibration rig = test::front_and_side_rig();
+  HandTracker tracker(rig, cube_config(), SkinModel::default_model());
+  // rec41's meeting (docs/accuracy.md, Long recordings): the left hand holds the tower, the right
+  // one arrives at 1 m/s and stops with its palm centre 3 cm further in x and 3.5 cm higher, the
+  // cubes touching, its fingers (a second cube) reaching forward past the left hand; the left
+  // refinement slides forward onto them and the two tracks end up one behind the other. Then
+  // the left hand leaves towards the worker's left. Without the dividing plane across the
+  // shoulders the right track leaves with it and the left track stays on the right hand (0.39 m
+  // from the left hand, 60 frames crossed).
+  const cv::Vec3d left_held_m{0.818, 0.161, 0.085}, right_held_m{0.848, 0.170, 0.120};
+  const cv::Vec3d fingers_m{-0.025, 0.045, -0.005};
+  const cv::Vec3d right_start_m{1.22, 0.25, 0.07}, left_gone_m{0.47, 0.07, 0.10};
+  const cv::Vec3d tower_m{0.83, 0.165, 0.03};
+  const int arrive_frames = 22, leave_frame = 70, leave_frames = 18, frames = 130;
+  for (int k = 0; k < frames; ++k) {
+    const double arrived = std::min(1.0, static_cast<double>(k) / arrive_frames);
+    const cv::Vec3d right_m = right_start_m + arrived * (right_held_m - right_start_m);
+    const double gone = std::clamp(static_cast<double>(k - leave_frame) / leave_frames, 0.0, 1.0);
+    const cv::Vec3d left_m = left_held_m + gone * (left_gone_m - left_held_m);
+    const TrackedHands hands =
+        tracker.update(test::render_rig_cubes(rig, {left_m, right_m, right_m + fingers_m, tower_m}),
+                       k * kFrame_us);
+    if (k < 5) continue;
+    ASSERT_TRUE(hands.left.valid) << "frame " << k;
+    ASSERT_TRUE(hands.right.valid) << "frame " << k;
+    EXPECT_FALSE(crossed(hands, left_m, right_m)) << "frame " << k;
+    // Once the left hand is gone and the tracks caught up, each is on its own hand; the right
+    // hand is two cubes 5 cm apart, palm and fingers, and the cube model fits between them.
+    if (k < leave_frame + leave_frames + 10) continue;
+    EXPECT_LT(cv::norm(hands.left.position_m - left_m), 0.03)
+        << "frame " << k << " left at " << hands.left.position_m;
+    EXPECT_LT(cv::norm(hands.right.position_m - (right_m + 0.5 * fingers_m)), 0.03)
+        << "frame " << k << " right at " << hands.right.position_m;
+  }
+}
+
 }  // namespace
 }  // namespace handgrid::tracker
