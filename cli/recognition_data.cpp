@@ -66,10 +66,12 @@ void add_training_options(CommandLine& cli) {
               "segment (0: off)",
               "0")
       .option("max-states", "N", "most states an action HMM gets from --duration-floor", "60")
+      // assemble by default: chosen on the tuning sets (docs/recognition.md), where it let the
+      // right hand's assemble end where the hover after a placing begins.
       .option("early-exit", "ACTIONS",
               "comma-separated actions whose HMM states may each leave the action directly "
               "(none: off)",
-              "none")
+              "assemble")
       .option("mixtures", "K",
               "Gaussian components per HMM state (1: one Gaussian, as the paper; mixtures are "
               "initialised by k-means and trained by Baum-Welch)",

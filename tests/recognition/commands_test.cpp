@@ -110,6 +110,18 @@ TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
   EXPECT_FALSE(m.features.stillness);
   EXPECT_EQ(m.right.dimension(), 9 + 3 + 3 + 3);
   EXPECT_EQ(m.left.dimension(), 9 + 2 + 2 + 2);
+  // Early exits for assemble only: its states may leave the action directly, no other's may.
+  for (const auto* hand : {&m.left, &m.right}) {
+    for (const auto& a : hand->actions) {
+      double leave = 0.0;
+      for (const auto& s : a.hmm.states) leave += s.leave;
+      if (a.action == handgrid::Action::assemble) {
+        EXPECT_GT(leave, 0.0);
+      } else {
+        EXPECT_EQ(leave, 0.0) << handgrid::action_name(a.action);
+      }
+    }
+  }
 }
 
 TEST_F(RecognitionCommands, DecodeWritesOneRowPerInputRow) {
