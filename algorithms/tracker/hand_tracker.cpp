@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -142,6 +143,17 @@ void HandTracker::keep_hands_apart() {
   right_.stop_approach(left_m);
 }
 
+bool HandTracker::joined_by_skin(const cv::Vec3d& from_m, const cv::Vec3d& to_m) const {
+  // Sampled at the refinement's coarse step, and a gap is what no cell would be a candidate for.
+  const int steps = std::max(
+      1, static_cast<int>(std::ceil(cv::norm(to_m - from_m) / config_.refinement.search_step_m)));
+  for (int k = 0; k <= steps; ++k) {
+    const cv::Vec3d p = from_m + (static_cast<double>(k) / steps) * (to_m - from_m);
+    if (refinement_.likelihood_at(p, mask_integrals()) <= config_.cell_prior) return false;
+  }
+  return true;
+}
+
 int HandTracker::claim_unfollowed_hand(const HandSeeds& seeds) {
   if (!seeds.left_m || !seeds.right_m || !left_.confirmed() || !right_.confirmed() ||
       cv::norm(left_.position_m() - right_.position_m()) >= config_.exclusive_search_m) {
@@ -163,6 +175,10 @@ int HandTracker::claim_unfollowed_hand(const HandSeeds& seeds) {
                  ? 0
                  : 1;
     }
+    // A bare forearm is a cluster of its own too, and with the hands together its elbow end lies
+    // beyond unfollowed_hand_m: skin all the way from that hand's prediction makes it the
+    // followed hand's own arm, not a hand neither track follows (n1004, docs/accuracy.md).
+    if (joined_by_skin(hand == 0 ? *seeds.left_m : *seeds.right_m, far.position_m)) continue;
     if (hand != k) std::swap(observations_.left, observations_.right);
     return hand;
   }

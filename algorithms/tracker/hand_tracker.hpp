@@ -70,7 +70,9 @@ struct TrackerConfig {
   // With the tracks nearer than exclusive_search_m, a split cluster farther than this from both
   // predictions is a hand neither track follows: both tracks sit on the other hand or its arm (a
   // hand that left the meeting fast). It goes to the hand whose shoulder is nearer, unrefined, so
-  // that hand's track coasts out of its gate and starts again there.
+  // that hand's track coasts out of its gate and starts again there. A cluster joined to that
+  // hand's prediction by skin all the way (the cube fitting above cell_prior) is its own bare
+  // forearm or elbow, not an unfollowed hand, and is left alone.
   double unfollowed_hand_m = 0.25;
 };
 
@@ -133,6 +135,9 @@ class HandTracker {
   // Which hand (0 left, 1 right) the split's cluster far from both predictions belongs to, with
   // that cluster moved to it; -1 when both clusters are near a prediction.
   int claim_unfollowed_hand(const HandSeeds& seeds);
+  // Whether the hand cube fits skin (above cell_prior) everywhere on the segment between the two
+  // points: one arm's skin, not two hands with air between them.
+  bool joined_by_skin(const cv::Vec3d& from_m, const cv::Vec3d& to_m) const;
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);

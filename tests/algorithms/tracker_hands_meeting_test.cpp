@@ -4,6 +4,8 @@
 #include "tests/algorithms/tracker_test_scene.hpp"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 
@@ -138,6 +140,62 @@ TEST(TrackerHandsMeeting, AHandThatLeavesFasterThanItsSearchIsFoundAgain) {
     EXPECT_LT(cv::norm(hands.right.position_m - right_m), 0.03)
         << "frame " << k << " right at " << hands.right.position_m;
     EXPECT_FALSE(crossed(hands, left_m, right_m)) << "frame " << k;
+  }
+}
+
+// Hand-sized cubes at `cubes_m` and thinner ones (a wrist and forearm) at `thin_m`.
+std::vector<cv::Mat> render_with_forearm(const RigCalibration& rig,
+                                         const std::vector<cv::Vec3d>& cubes_m,
+                                         const std::vector<cv::Vec3d>& thin_m) {
+  const cv::Size image_px(rig.image_width, rig.image_height);
+  std::vector<cv::Mat> images;
+  for (const CameraCalibration& camera : rig.cameras) {
+    cv::Mat image = test::render_cubes(camera, image_px, cubes_m, 0.05);
+    const cv::Mat thin = test::render_cubes(camera, image_px, thin_m, 0.025);
+    cv::Mat skin;
+    cv::inRange(thin, test::kSkinBgr, test::kSkinBgr, skin);
+    thin.copyTo(image, skin);
+    images.push_back(image);
+  }
+  return images;
+}
+
+TEST(TrackerHandsMeeting, TheElbowEndOfABareForearmIsNoHandNeitherTrackFollows) {
+  const RigCalibration rig = test::front_and_side_rig();
+  // The integer path and the float reference alike.
+  for (const bool fixed_point : {true, false}) {
+    SCOPED_TRACE(fixed_point ? "integer path" : "float reference");
+    TrackerConfig config = cube_config();
+    config.fixed_point = fixed_point;
+    HandTracker tracker(rig, config, SkinModel::default_model());
+    // The hands meet 6 cm apart as in the first test; then the right sleeve is pushed back: a
+    // thin bare forearm from the right hand towards the right shoulder and, 0.30-0.45 m from the
+    // hand, the thicker elbow, where the split's right cluster peaks, more than unfollowed_hand_m
+    // from both tracks. Skin joins it to the right hand: it is that hand's own arm, not a hand
+    // neither track follows, and the right track must stay on the hand (n1004's right hand at the
+    // tower, docs/accuracy.md).
+    const cv::Vec3d left_start_m{0.50, 0.17, 0.05}, right_start_m{1.16, 0.17, 0.08};
+    const int approach_frames = 12, bare_frame = 30;
+    for (int k = 0; k < 100; ++k) {
+      const cv::Vec3d left_m = meeting_position(left_start_m, 1.5, k, approach_frames);
+      const cv::Vec3d right_m = meeting_position(right_start_m, -1.5, k, approach_frames);
+      std::vector<cv::Vec3d> cubes_m{left_m, right_m}, thin_m;
+      if (k >= bare_frame) {
+        const cv::Vec3d to_shoulder = cv::normalize(*config.right_shoulder_m - right_m);
+        for (int c = 3; c < 30; ++c) thin_m.push_back(right_m + 0.01 * c * to_shoulder);
+        for (int c = 30; c <= 45; ++c) cubes_m.push_back(right_m + 0.01 * c * to_shoulder);
+      }
+      const TrackedHands hands =
+          tracker.update(render_with_forearm(rig, cubes_m, thin_m), k * kFrame_us);
+      if (k < bare_frame) continue;
+      ASSERT_TRUE(hands.left.valid) << "frame " << k;
+      ASSERT_TRUE(hands.right.valid) << "frame " << k;
+      EXPECT_FALSE(crossed(hands, left_m, right_m)) << "frame " << k;
+      EXPECT_LT(cv::norm(hands.left.position_m - left_m), 0.03)
+          << "frame " << k << " left at " << hands.left.position_m;
+      EXPECT_LT(cv::norm(hands.right.position_m - right_m), 0.03)
+          << "frame " << k << " right at " << hands.right.position_m;
+    }
   }
 }
 
