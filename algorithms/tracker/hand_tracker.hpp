@@ -76,7 +76,9 @@ struct TrackerConfig {
   // With the tracks nearer than exclusive_search_m, a split cluster farther than this from both
   // predictions is a hand neither track follows: both tracks sit on the other hand or its arm (a
   // hand that left the meeting fast). It goes to the hand whose shoulder is nearer, unrefined, so
-  // that hand's track coasts out of its gate and starts again there.
+  // that hand's track coasts out of its gate and starts again there. A cluster joined to that
+  // hand's prediction by skin all the way (the cube fitting above cell_prior) is its own bare
+  // forearm or elbow, not an unfollowed hand, and is left alone.
   double unfollowed_hand_m = 0.25;
 };
 
@@ -142,6 +144,9 @@ class HandTracker {
   // Moves the two tracks' positions (the points whose bisecting plane divides their searches)
   // so that the plane lies across the shoulders' line (meeting_sides_across_shoulders).
   void meeting_sides(cv::Vec3d& left_m, cv::Vec3d& right_m) const;
+  // Whether the hand cube fits skin (above cell_prior) everywhere on the segment between the two
+  // points: one arm's skin, not two hands with air between them.
+  bool joined_by_skin(const cv::Vec3d& from_m, const cv::Vec3d& to_m) const;
   void suppress_duplicate_start(HandObservation& hand, const HandTrack& track,
                                 const std::optional<cv::Vec3d>& other_prediction_m);
   void separate_collapsed_hands(const HandObservations& grid_estimates, const HandSeeds& seeds);
