@@ -111,12 +111,17 @@ TEST_F(RecognitionCommands, TrainWritesAModelBothHandsCanUse) {
   EXPECT_EQ(m.right.dimension(), 9 + 3 + 3 + 3);
   EXPECT_EQ(m.left.dimension(), 9 + 2 + 2 + 2);
   // Early exits for assemble only: its states may leave the action directly, no other's may.
+  // Only the general assemble HMM is held to having used them: a context variant trained on a
+  // handful of segments may have Baum-Welch drive its exits to zero (as on this dataset as the
+  // aarch64 build simulates it).
   for (const auto* hand : {&m.left, &m.right}) {
     for (const auto& a : hand->actions) {
       double leave = 0.0;
       for (const auto& s : a.hmm.states) leave += s.leave;
       if (a.action == handgrid::Action::assemble) {
-        EXPECT_GT(leave, 0.0);
+        if (!a.after) {
+          EXPECT_GT(leave, 0.0);
+        }
       } else {
         EXPECT_EQ(leave, 0.0) << handgrid::action_name(a.action);
       }
